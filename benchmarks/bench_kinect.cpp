@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/support/kinect_renderer.hpp"
-#include "gaitkin/ir_tracking.hpp"
+#include "gaitkin/kinect/ir_tracking.hpp"
 
 namespace {
 

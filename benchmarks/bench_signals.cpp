@@ -11,9 +11,9 @@
 #include <random>
 #include <vector>
 
-#include "gaitkin/filter.hpp"
-#include "gaitkin/gap_fill.hpp"
-#include "gaitkin/spline.hpp"
+#include "gaitkin/signal/filter.hpp"
+#include "gaitkin/signal/gap_fill.hpp"
+#include "gaitkin/signal/spline.hpp"
 
 namespace {
 // A marker coordinate at 120 Hz: walking components plus 1 mm noise.

@@ -14,7 +14,7 @@
 #include <cstring>
 #include <vector>
 
-#include "gaitkin/camera.hpp"
+#include "gaitkin/kinect/camera.hpp"
 
 int main(int argc, char** argv) {
   const bool markdown = argc > 1 && std::strcmp(argv[1], "--markdown") == 0;

@@ -21,9 +21,9 @@
 #include <random>
 #include <vector>
 
-#include "gaitkin/camera.hpp"
-#include "gaitkin/image.hpp"
-#include "gaitkin/ir_tracking.hpp"
+#include "gaitkin/kinect/camera.hpp"
+#include "gaitkin/kinect/image.hpp"
+#include "gaitkin/kinect/ir_tracking.hpp"
 
 namespace {
 

@@ -10,6 +10,7 @@ GAITKIN_PACKAGES=(
   nlohmann-json3-dev # gaitkin::io (JSON subject and model files)
   libceres-dev       # gaitkin::gom (global optimisation)
   catch2             # tests (Catch2 2.13)
+  libcli11-dev       # the gaitkin command's parser (CLI11)
   libbenchmark-dev   # benchmarks/
   clang-format       # the style check
 )

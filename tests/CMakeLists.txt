@@ -80,6 +80,10 @@ endif()
 
 # ---- the include rules of docs/architecture.md ------------------------------
 add_test(NAME include_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh ${PROJECT_SOURCE_DIR})
+# ... and the check itself fails on deliberately wrong includes (a test of the test).
+add_test(NAME include_rules_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_includes_selftest.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/include_rules_selftest)
 
 # ---- the installed package is usable from another project ---------------
 if(GAITKIN_INSTALL)

@@ -1,9 +1,9 @@
-// Tests of include/gaitkin/agreement.hpp: column pairing, alignment on common times, average row.
+// Tests of include/gaitkin/stats/agreement.hpp: column pairing, alignment on common times, average row.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "gaitkin/agreement.hpp"
+#include "gaitkin/stats/agreement.hpp"
 
 namespace {
 // A table sampled at `rate` from t0 for n samples with columns time and the given functions.

@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/camera.hpp and io/camera_json.hpp: back-projection against OpenCV's
+// Tests of include/gaitkin/kinect/camera.hpp and io/camera_json.hpp: back-projection against OpenCV's
 // undistortPointsIter run to convergence (tests/data/refvectors/backprojection.json), project
 // then back-project round trips, the radial fold-over, the thesis's Eq. 3.2 one-step
 // "correction", hand-worked projections and the intrinsics JSON reader.
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "gaitkin/camera.hpp"
+#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/io/camera_json.hpp"
 
 using gaitkin::Camera;

@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/cycles.hpp: spatiotemporal parameters of a synthetic walker
+// Tests of include/gaitkin/signal/cycles.hpp: spatiotemporal parameters of a synthetic walker
 // (closed-form values) and of a Vicon trial's manual events (worked from the event frames),
 // time normalisation onto a cycle, and cycle statistics worked by hand.
 #include <catch2/catch.hpp>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "gaitkin/cycles.hpp"
+#include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/io/c3d.hpp"
 #include "support/synthetic_walker.hpp"
 

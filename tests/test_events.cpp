@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/events.hpp: events read from the C3D EVENT group, detection after
+// Tests of include/gaitkin/signal/events.hpp: events read from the C3D EVENT group, detection after
 // Zeni et al. (2008) on a synthetic walker (event frames known in closed form) and on the
 // Vicon walking trials of tests/data/c3d-formats/sample_03 against their manually placed
 // events, and gait cycles from hand-written event lists.
@@ -11,7 +11,7 @@
 #include <limits>
 #include <string>
 
-#include "gaitkin/events.hpp"
+#include "gaitkin/signal/events.hpp"
 #include "gaitkin/io/c3d.hpp"
 #include "support/synthetic_walker.hpp"
 

@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/filter.hpp against scipy (tests/data/refvectors/butterworth.json and
+// Tests of include/gaitkin/signal/filter.hpp against scipy (tests/data/refvectors/butterworth.json and
 // butterworth_more.json) and closed forms.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "gaitkin/filter.hpp"
+#include "gaitkin/signal/filter.hpp"
 
 namespace {
 nlohmann::json load_json(const std::string& name) {

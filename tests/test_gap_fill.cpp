@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/gap_fill.hpp: spline fill of a smooth synthetic trajectory (true
+// Tests of include/gaitkin/signal/gap_fill.hpp: spline fill of a smooth synthetic trajectory (true
 // values from the closed form), long and edge gaps left alone, and the rigid-body fill on an
 // exactly rigid synthetic cluster (true positions from the known motion).
 #include <catch2/catch.hpp>
@@ -7,8 +7,8 @@
 #include <cmath>
 #include <limits>
 
-#include "gaitkin/filter.hpp"
-#include "gaitkin/gap_fill.hpp"
+#include "gaitkin/signal/filter.hpp"
+#include "gaitkin/signal/gap_fill.hpp"
 
 namespace {
 const double kNan = std::numeric_limits<double>::quiet_NaN();

@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/kinect_skeleton.hpp: the thesis's chapter-2 Kinect model on
+// Tests of include/gaitkin/kinect/skeleton.hpp: the thesis's chapter-2 Kinect model on
 // synthetic skeletons built from known pelvis, hip, knee and ankle angles (both walking
 // directions, both sides), the camera-to-gait permutation derived from the thesis's Eq. 2.4,
 // the SDK conversion, the SACR estimate and missing or degenerate joints.
@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "gaitkin/kinect_skeleton.hpp"
+#include "gaitkin/kinect/skeleton.hpp"
 
 using gaitkin::KinectJoint;
 using gaitkin::KinectSkeletonFrame;

@@ -1,4 +1,4 @@
-// The Plug-in-Gait chain (include/gaitkin/plugin_gait.hpp, joint_centres.hpp) with ceres::Jet:
+// The Plug-in-Gait chain (include/gaitkin/pig/lower_body.hpp, joint_centres.hpp) with ceres::Jet:
 // values equal the double path and the derivatives of every angle and joint centre with
 // respect to marker coordinates match central finite differences of the double path.
 #include <ceres/jet.h>
@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "gaitkin/plugin_gait.hpp"
+#include "gaitkin/pig/lower_body.hpp"
 
 using namespace gaitkin;
 using Jet3 = ceres::Jet<double, 3>;

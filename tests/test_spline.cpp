@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/spline.hpp against scipy.interpolate.CubicSpline
+// Tests of include/gaitkin/signal/spline.hpp against scipy.interpolate.CubicSpline
 // (tests/data/refvectors/spline.json) and polynomials a cubic spline reproduces exactly.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "gaitkin/spline.hpp"
+#include "gaitkin/signal/spline.hpp"
 
 namespace {
 nlohmann::json load_json(const std::string& name) {

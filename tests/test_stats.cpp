@@ -1,4 +1,4 @@
-// Tests of include/gaitkin/stats.hpp and detail/distributions.hpp: R (psych, epiR) and scipy
+// Tests of include/gaitkin/stats/measures.hpp and detail/distributions.hpp: R (psych, epiR) and scipy
 // reference values (tests/data/refvectors), hand-checkable cases and degenerate input.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "gaitkin/stats.hpp"
+#include "gaitkin/stats/measures.hpp"
 
 namespace st = gaitkin::stats;
 

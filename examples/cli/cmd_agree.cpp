@@ -10,7 +10,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "gaitkin/agreement.hpp"
+#include "gaitkin/stats/agreement.hpp"
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/detail/file.hpp"

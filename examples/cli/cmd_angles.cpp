@@ -1,6 +1,6 @@
 // gaitkin angles TRIAL: lower-body Plug-in-Gait angles and joint centres of a trial (C3D, TRC
 // or CSV), written as CSV: frame, time, the ten angles <name>_X,_Y,_Z (deg), then LHJC ...
-// RAJC _X,_Y,_Z (mm). A thin layer over include/gaitkin/plugin_gait.hpp.
+// RAJC _X,_Y,_Z (mm). A thin layer over include/gaitkin/pig/lower_body.hpp.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "gaitkin/io/kinect_recording.hpp"
 #include "gaitkin/io/subject_file.hpp"
 #include "gaitkin/io/trial_io.hpp"
-#include "gaitkin/plugin_gait.hpp"
+#include "gaitkin/pig/lower_body.hpp"
 
 namespace gaitkin::cli {
 namespace {

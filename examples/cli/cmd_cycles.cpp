@@ -10,7 +10,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "gaitkin/cycles.hpp"
+#include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/svg.hpp"
 #include "gaitkin/io/trial_io.hpp"

@@ -9,7 +9,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "gaitkin/events.hpp"
+#include "gaitkin/signal/events.hpp"
 #include "gaitkin/io/trial_io.hpp"
 
 namespace gaitkin::cli {

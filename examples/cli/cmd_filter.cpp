@@ -8,8 +8,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "gaitkin/filter.hpp"
-#include "gaitkin/gap_fill.hpp"
+#include "gaitkin/signal/filter.hpp"
+#include "gaitkin/signal/gap_fill.hpp"
 #include "gaitkin/io/trial_io.hpp"
 
 namespace gaitkin::cli {

@@ -1,23 +1,17 @@
 /// @file gaitkin.hpp
-/// Umbrella header for gaitkin's core (Eigen only): everything except io/ and gom/.
+/// Umbrella header for gaitkin's core (Eigen only): the foundation headers and the pig/,
+/// signal/, stats/ and kinect/ umbrellas; not io/ (files) or gom/ (Ceres). A program that needs
+/// one domain compiles faster with that domain's umbrella (gaitkin/pig.hpp, ...) alone.
 #pragma once
 
-#include "gaitkin/agreement.hpp"
-#include "gaitkin/camera.hpp"
-#include "gaitkin/cycles.hpp"
 #include "gaitkin/error.hpp"
-#include "gaitkin/events.hpp"
-#include "gaitkin/filter.hpp"
-#include "gaitkin/gap_fill.hpp"
-#include "gaitkin/image.hpp"
-#include "gaitkin/ir_tracking.hpp"
-#include "gaitkin/joint_centres.hpp"
-#include "gaitkin/kinect_skeleton.hpp"
+#include "gaitkin/kinect.hpp"
 #include "gaitkin/parameters.hpp"
-#include "gaitkin/plugin_gait.hpp"
+#include "gaitkin/pig.hpp"
 #include "gaitkin/rotation.hpp"
 #include "gaitkin/segment_frame.hpp"
-#include "gaitkin/spline.hpp"
+#include "gaitkin/side.hpp"
+#include "gaitkin/signal.hpp"
 #include "gaitkin/stats.hpp"
 #include "gaitkin/subject.hpp"
 #include "gaitkin/table.hpp"

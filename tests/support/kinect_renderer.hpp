@@ -19,11 +19,11 @@
 #include <string>
 #include <vector>
 
-#include "gaitkin/camera.hpp"
-#include "gaitkin/image.hpp"
+#include "gaitkin/kinect/camera.hpp"
+#include "gaitkin/kinect/image.hpp"
 #include "gaitkin/io/kinect_recording.hpp"
 #include "gaitkin/io/pgm.hpp"
-#include "gaitkin/kinect_skeleton.hpp"
+#include "gaitkin/kinect/skeleton.hpp"
 
 namespace gaitkin_test {
 

@@ -30,7 +30,7 @@
 #include "gaitkin/error.hpp"
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/model.hpp"
-#include "gaitkin/plugin_gait.hpp"
+#include "gaitkin/pig/lower_body.hpp"
 #include "gaitkin/segment_frame.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"

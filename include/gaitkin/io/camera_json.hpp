@@ -17,7 +17,7 @@
 #include <string>
 #include <string_view>
 
-#include "gaitkin/camera.hpp"
+#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/io/subject_json.hpp"
 

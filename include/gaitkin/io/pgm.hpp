@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/image.hpp"
+#include "gaitkin/kinect/image.hpp"
 #include "gaitkin/io/detail/file.hpp"
 #include "gaitkin/io/detail/text.hpp"
 

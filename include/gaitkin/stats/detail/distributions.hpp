@@ -1,4 +1,4 @@
-/// @file detail/distributions.hpp
+/// @file stats/detail/distributions.hpp
 /// Quantiles of the normal and F distributions, for the confidence intervals of stats.hpp.
 /// Double precision only; accurate to a few units in the last place (tests compare with scipy).
 #pragma once

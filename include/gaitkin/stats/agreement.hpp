@@ -1,4 +1,4 @@
-/// @file agreement.hpp
+/// @file stats/agreement.hpp
 /// Column-by-column agreement of two systems' tables (a reference and a test, e.g. Vicon's
 /// angles and a Kinect's): pairing of columns by their normalised name, alignment of two
 /// recordings with different rates and start times on common time points, and the statistics
@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/spline.hpp"
-#include "gaitkin/stats.hpp"
+#include "gaitkin/signal/spline.hpp"
+#include "gaitkin/stats/measures.hpp"
 #include "gaitkin/table.hpp"
 
 namespace gaitkin {

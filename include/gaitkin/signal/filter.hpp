@@ -1,4 +1,4 @@
-/// @file filter.hpp
+/// @file signal/filter.hpp
 /// Butterworth filters designed by the bilinear transform with pre-warping, as a transfer
 /// function (b, a) and as second-order sections, and zero-phase (forward-backward) filtering
 /// that equals scipy.signal.filtfilt / sosfiltfilt with their defaults.

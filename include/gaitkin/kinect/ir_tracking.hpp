@@ -1,4 +1,4 @@
-/// @file ir_tracking.hpp
+/// @file kinect/ir_tracking.hpp
 /// Retroreflective markers tracked with a single Kinect v2 (thesis chapters 3-4): IR blobs in
 /// skeleton-guided search domains, depth sampled around them (skipping the invalid zero depth
 /// a time-of-flight sensor returns on a retroreflector, with a ring fallback), virtual markers
@@ -25,10 +25,10 @@
 #include <utility>
 #include <vector>
 
-#include "gaitkin/camera.hpp"
+#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/error.hpp"
-#include "gaitkin/image.hpp"
-#include "gaitkin/kinect_skeleton.hpp"
+#include "gaitkin/kinect/image.hpp"
+#include "gaitkin/kinect/skeleton.hpp"
 
 namespace gaitkin {
 

@@ -1,4 +1,4 @@
-/// @file gap_fill.hpp
+/// @file signal/gap_fill.hpp
 /// Filling gaps in marker trajectories: a cubic spline through the valid samples around a
 /// short gap, and the rigid-body fill from three or more other markers of the same segment
 /// (the two fills Vicon Nexus users know), with a per-marker report of what was filled.
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/spline.hpp"
+#include "gaitkin/signal/spline.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin {

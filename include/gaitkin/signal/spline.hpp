@@ -1,4 +1,4 @@
-/// @file spline.hpp
+/// @file signal/spline.hpp
 /// Cubic interpolating splines equal to scipy.interpolate.CubicSpline with the not-a-knot and
 /// natural boundary conditions, resampling onto arbitrary times, and the time normalisation
 /// of a gait cycle onto N evenly spaced points (0..100 %).

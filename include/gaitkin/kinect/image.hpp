@@ -1,4 +1,4 @@
-/// @file image.hpp
+/// @file kinect/image.hpp
 /// A small image type over Eigen arrays and the binary-image operations the IR marker tracker
 /// needs: 16-bit IR normalisation to [0, 1], thresholding, 3x3 erosion and dilation, and
 /// 8-connected components with area, bounding box, plain and intensity-weighted centroids and

@@ -1,4 +1,4 @@
-/// @file camera.hpp
+/// @file kinect/camera.hpp
 /// Pinhole camera with skew and Brown-Conrady distortion (radial k1, k2, k3; tangential p1, p2),
 /// in OpenCV's convention: projection (3-D point in the camera frame to pixel) and
 /// back-projection (pixel plus depth to 3-D) with an exact iterative undistortion, the thesis's

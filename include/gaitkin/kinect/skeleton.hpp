@@ -1,4 +1,4 @@
-/// @file kinect_skeleton.hpp
+/// @file kinect/skeleton.hpp
 /// The Kinect v2 body skeleton (25 joints in the SDK's JointType order) and the thesis's
 /// chapter-2 joint-angle model on it: pelvis frame from HipRight, SpineBase and HipLeft,
 /// femur frames from hip, knee and ankle, the permutation from camera axes to a gait frame,
@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/joint_centres.hpp"
+#include "gaitkin/pig/joint_centres.hpp"
 #include "gaitkin/rotation.hpp"
 #include "gaitkin/segment_frame.hpp"
 #include "gaitkin/table.hpp"

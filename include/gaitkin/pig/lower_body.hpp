@@ -1,4 +1,4 @@
-/// @file plugin_gait.hpp
+/// @file pig/lower_body.hpp
 /// Lower-body Plug-in-Gait (Vicon Nexus 2.6.1) kinematics: the immutable PigModel built from a
 /// subject's measurements, the per-frame segment frames, joint centres and the ten output
 /// angles (pig_compute_frame(), no heap allocation), the progression frame, the static
@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/joint_centres.hpp"
+#include "gaitkin/pig/joint_centres.hpp"
 #include "gaitkin/rotation.hpp"
 #include "gaitkin/segment_frame.hpp"
 #include "gaitkin/subject.hpp"

@@ -1,4 +1,4 @@
-/// @file events.hpp
+/// @file signal/events.hpp
 /// Gait events (foot strike, foot off per side) read from a trial's C3D EVENT group or
 /// detected from the foot markers relative to the sacrum along the direction of progression
 /// (Zeni, Richards & Higginson 2008, Gait & Posture 27(4):710-714), and gait cycles from one
@@ -21,14 +21,12 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/filter.hpp"
-#include "gaitkin/gap_fill.hpp"
-#include "gaitkin/joint_centres.hpp"
+#include "gaitkin/signal/filter.hpp"
+#include "gaitkin/side.hpp"
+#include "gaitkin/signal/gap_fill.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin {
-
-// Side (Left, Right) is joint_centres.hpp's, shared with the Plug-in-Gait code.
 
 /// The two gait events.
 enum class GaitEventType { FootStrike, FootOff };
@@ -40,14 +38,10 @@ struct GaitEvent {
   double frame = 0;  ///< file frame number, possibly fractional
 };
 
-/// "Left" / "Right", as Vicon writes the event context.
-inline const char* side_name(Side s) { return s == Side::Left ? "Left" : "Right"; }
 /// "Foot Strike" / "Foot Off", as Vicon writes the event label.
 inline const char* event_label(GaitEventType t) {
   return t == GaitEventType::FootStrike ? "Foot Strike" : "Foot Off";
 }
-/// The other side.
-inline Side opposite(Side s) { return s == Side::Left ? Side::Right : Side::Left; }
 
 /// Time of a frame number in the C3D EVENT convention: (frame - 1) / rate seconds.
 inline double event_time(double frame, double rate) { return (frame - 1.0) / rate; }

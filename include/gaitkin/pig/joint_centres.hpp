@@ -1,4 +1,4 @@
-/// @file joint_centres.hpp
+/// @file pig/joint_centres.hpp
 /// Joint centres from markers and anthropometric measurements, one function per published
 /// method: the Davis et al. (1991) hip regression with Plug-in-Gait's constants, the
 /// Harrington et al. (2007) hip regressions, the chord function for the knee and ankle
@@ -19,14 +19,9 @@
 #include <limits>
 
 #include "gaitkin/segment_frame.hpp"
+#include "gaitkin/side.hpp"
 
 namespace gaitkin {
-
-/// Body side. Plug-in-Gait's side sign s is +1 for Left and -1 for Right.
-enum class Side : int { Left = 0, Right = 1 };
-
-/// +1 for Side::Left, -1 for Side::Right (the sign s of the Plug-in-Gait formulas).
-constexpr double side_sign(Side side) noexcept { return side == Side::Left ? 1.0 : -1.0; }
 
 namespace detail {
 template <typename Scalar>

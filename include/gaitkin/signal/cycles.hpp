@@ -1,4 +1,4 @@
-/// @file cycles.hpp
+/// @file signal/cycles.hpp
 /// Per-cycle work on a trial with gait events: spatiotemporal parameters per side and cycle
 /// and their means, time normalisation of a signal onto each cycle (0..100 %), and cycle
 /// statistics (mean and SD per normalised point, across cycles and across trials).
@@ -28,8 +28,8 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/events.hpp"
-#include "gaitkin/spline.hpp"
+#include "gaitkin/signal/events.hpp"
+#include "gaitkin/signal/spline.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin {

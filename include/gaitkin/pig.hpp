@@ -1,0 +1,7 @@
+/// @file pig.hpp
+/// Umbrella header for Plug-in-Gait: joint centres, the lower-body model and its per-frame
+/// kernel, the whole-trial runner and the static calibration (gaitkin/pig/).
+#pragma once
+
+#include "gaitkin/pig/joint_centres.hpp"
+#include "gaitkin/pig/lower_body.hpp"
