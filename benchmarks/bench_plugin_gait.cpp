@@ -10,7 +10,7 @@
 
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/vsk.hpp"
-#include "gaitkin/pig/lower_body.hpp"
+#include "gaitkin/pig.hpp"
 
 namespace {
 

@@ -1,7 +1,7 @@
-// Tests of include/gaitkin/pig/lower_body.hpp and include/gaitkin/pig/joint_centres.hpp: Vicon Nexus
-// 2.6.1's own outputs on its sample trials (tests/data/vicon-pig), the hand-worked first frames
-// of docs/plugin_gait_method.md section 13, a synthetic skeleton with known segment poses, the
-// static calibration, missing and degenerate input, and the model's validation.
+// Tests of include/gaitkin/pig/lower_body.hpp and include/gaitkin/pig/joint_centres.hpp: Vicon
+// Nexus 2.6.1's own outputs on its sample trials (tests/data/vicon-pig), the hand-worked first
+// frames of docs/plugin_gait_method.md section 13, a synthetic skeleton with known segment poses,
+// the static calibration, missing and degenerate input, and the model's validation.
 #include <catch2/catch.hpp>
 
 #include <atomic>
@@ -14,8 +14,8 @@
 
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/vsk.hpp"
+#include "gaitkin/pig.hpp"
 #include "gaitkin/pig/joint_centres.hpp"
-#include "gaitkin/pig/lower_body.hpp"
 
 using namespace gaitkin;
 

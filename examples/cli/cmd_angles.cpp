@@ -14,7 +14,7 @@
 #include "gaitkin/io/kinect_recording.hpp"
 #include "gaitkin/io/subject_file.hpp"
 #include "gaitkin/io/trial_io.hpp"
-#include "gaitkin/pig/lower_body.hpp"
+#include "gaitkin/pig.hpp"
 
 namespace gaitkin::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitkin/pig/lower_body.hpp"
+#include "gaitkin/pig.hpp"
 #include "gaitkin/subject.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"

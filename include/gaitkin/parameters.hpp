@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "gaitkin/detail/ascii.hpp"
+
 namespace gaitkin {
 
 /// The element type of a parameter, with the C3D type codes as values.
@@ -64,20 +66,6 @@ struct ParameterSet {
     return g ? g->find(param) : nullptr;
   }
 };
-
-namespace detail {
-/// Case-insensitive ASCII comparison of two names.
-inline bool iequals(const std::string& a, const std::string& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'a' && x <= 'z') x = static_cast<char>(x - 'a' + 'A');
-    if (y >= 'a' && y <= 'z') y = static_cast<char>(y - 'a' + 'A');
-    if (x != y) return false;
-  }
-  return true;
-}
-}  // namespace detail
 
 inline const Parameter* ParameterGroup::find(const std::string& n) const {
   for (const Parameter& p : parameters)

@@ -5,3 +5,5 @@
 
 #include "gaitkin/pig/joint_centres.hpp"
 #include "gaitkin/pig/lower_body.hpp"
+#include "gaitkin/pig/static_calibration.hpp"
+#include "gaitkin/pig/trial_runner.hpp"

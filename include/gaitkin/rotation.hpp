@@ -18,6 +18,7 @@
 #include <string>
 #include <type_traits>
 
+#include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/error.hpp"
 
 namespace gaitkin {
@@ -108,9 +109,7 @@ inline std::string to_string(Sequence s) {
 
 /// Parses "YXZ" (case-insensitive); throws InvalidArgument for anything else.
 inline Sequence sequence_from_string(const std::string& name) {
-  std::string up = name;
-  for (char& c : up)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
+  const std::string up = detail::ascii_upper(name);
   for (Sequence s : kAllSequences)
     if (to_string(s) == up) return s;
   detail::throw_expected("rotation sequence",

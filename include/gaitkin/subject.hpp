@@ -16,6 +16,7 @@
 #include <string>
 #include <utility>
 
+#include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/error.hpp"
 #include "gaitkin/parameters.hpp"
 
@@ -49,22 +50,6 @@ inline constexpr const char* kRightStaticPlantFlex = "RightStaticPlantFlex";  //
 inline constexpr const char* kLeftStaticRotOff = "LeftStaticRotOff";          ///< radians
 inline constexpr const char* kRightStaticRotOff = "RightStaticRotOff";        ///< radians
 }  // namespace measurement
-
-namespace detail {
-/// Case-insensitive ASCII ordering, so "bodymass" finds "Bodymass".
-struct CaseInsensitiveLess {
-  bool operator()(const std::string& a, const std::string& b) const {
-    const std::size_t n = a.size() < b.size() ? a.size() : b.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      char x = a[i], y = b[i];
-      if (x >= 'a' && x <= 'z') x = static_cast<char>(x - 'a' + 'A');
-      if (y >= 'a' && y <= 'z') y = static_cast<char>(y - 'a' + 'A');
-      if (x != y) return x < y;
-    }
-    return a.size() < b.size();
-  }
-};
-}  // namespace detail
 
 /// Measurements by name (case-insensitive, spelled as in a .vsk); a measurement a file does
 /// not give is absent, never zero.

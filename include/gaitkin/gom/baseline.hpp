@@ -15,46 +15,27 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include <cmath>
 #include <cstddef>
 #include <limits>
 
 #include "gaitkin/gom/model.hpp"
+#include "gaitkin/rigid_fit.hpp"
 #include "gaitkin/segment_frame.hpp"
 
 namespace gaitkin::gom {
 
-/// Weighted least-squares rigid fit (Soderkvist & Wedin 1993): the pose with
-/// p_lab ~ R p_seg + t over the `n` point pairs with weights `w` (> 0). NaN when n < 3 or the
-/// points are collinear (second singular value below 1e-9 of the first).
+/// Weighted least-squares rigid fit of a segment: the pose with p_lab ~ R p_seg + t over the
+/// `n` point pairs with weights `w` (fit_rigid_transform() of rigid_fit.hpp). NaN when n < 3 or
+/// the points are collinear.
 inline SegmentFramed fit_rigid(const Eigen::Vector3d* p_seg, const Eigen::Vector3d* p_lab,
                                const double* w, int n) {
+  const RigidTransform T =
+      fit_rigid_transform(p_seg, p_lab, w, n > 0 ? static_cast<std::size_t>(n) : 0);
   SegmentFramed f;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  f.R_lab_seg.setConstant(nan);
-  f.p_lab_origin.setConstant(nan);
-  if (n < 3) return f;
-  double wsum = 0.0;
-  Eigen::Vector3d cs = Eigen::Vector3d::Zero(), cl = Eigen::Vector3d::Zero();
-  for (int k = 0; k < n; ++k) {
-    wsum += w[k];
-    cs += w[k] * p_seg[k];
-    cl += w[k] * p_lab[k];
-  }
-  if (!(wsum > 0.0)) return f;
-  cs /= wsum;
-  cl /= wsum;
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();  // sum w (p_lab - cl)(p_seg - cs)^T
-  for (int k = 0; k < n; ++k) C += w[k] * (p_lab[k] - cl) * (p_seg[k] - cs).transpose();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Vector3d sv = svd.singularValues();
-  if (!(sv[1] > 1e-9 * sv[0])) return f;
-  const Eigen::Matrix3d U = svd.matrixU(), V = svd.matrixV();
-  Eigen::Vector3d d(1.0, 1.0, (U * V.transpose()).determinant() < 0.0 ? -1.0 : 1.0);
-  f.R_lab_seg = U * d.asDiagonal() * V.transpose();
-  f.p_lab_origin = cl - f.R_lab_seg * cs;
+  f.R_lab_seg = T.R;
+  f.p_lab_origin = T.t;
   return f;
 }
 

@@ -284,37 +284,68 @@ void rotate_about_own_axis(Eigen::Matrix<Scalar, 3, 3>& R, Axis axis, const Scal
   R.col(d) = c * cd - s * cb;
 }
 
-/// The pose of segment `i`'s joint in its parent: R_parent_child and the child origin in the
+namespace detail {
+/// No record of the coordinate axes (forward kinematics only).
+struct NoAxisRecord {
+  template <typename V, typename P>
+  void operator()(int, const V&, const P&) const noexcept {}
+};
+}  // namespace detail
+
+/// One joint of the chain, the step every forward kinematics here is made of: on entry (R, o)
+/// is the parent's pose (the lab for the root), on return the pose of segment `seg`, with
+/// p_origin = o + R (offset + t) and R <- R R_a0(s0 q0) R_a1(s1 q1) ... for the joint's
+/// coordinates `q_joint` (translations first, then angles). `record(dof, axis, point)` is
+/// called for each coordinate with its unit axis in the frame (R, o) is expressed in and a
+/// point on it, what an analytic Jacobian needs.
+template <typename Scalar, typename Record = detail::NoAxisRecord>
+void apply_joint(const Segment& seg, const Scalar* q_joint, Eigen::Matrix<Scalar, 3, 3>& R,
+                 Eigen::Matrix<Scalar, 3, 1>& o, Record&& record = {}) {
+  using std::cos;
+  using std::sin;
+  Eigen::Matrix<Scalar, 3, 1> local = seg.offset_mm.template cast<Scalar>();
+  const int nt = translation_count(seg.joint);
+  for (int k = 0; k < nt; ++k) {
+    local[k] += q_joint[k];
+    record(seg.first_dof + k, R.col(k), o);
+  }
+  o += R * local;
+  for (std::size_t k = 0; k < seg.axes.size(); ++k) {
+    const int dof = nt + static_cast<int>(k);
+    const Scalar sign(seg.axes[k].sign);
+    record(seg.first_dof + dof, sign * R.col(static_cast<int>(seg.axes[k].axis)), o);
+    const Scalar angle = sign * q_joint[dof];
+    rotate_about_own_axis(R, seg.axes[k].axis, Scalar(cos(angle)), Scalar(sin(angle)));
+  }
+}
+
+/// The pose of segment `seg`'s joint in its parent: R_parent_child and the child origin in the
 /// parent frame, from the joint's coordinates `q_joint` (translations first, then angles).
 template <typename Scalar>
 SegmentFrame<Scalar> joint_pose(const Segment& seg, const Scalar* q_joint) {
-  using std::cos;
-  using std::sin;
   SegmentFrame<Scalar> f;
-  const int nt = translation_count(seg.joint);
-  f.p_lab_origin = seg.offset_mm.template cast<Scalar>();
-  for (int k = 0; k < nt; ++k) f.p_lab_origin[k] += q_joint[k];
-  for (std::size_t k = 0; k < seg.axes.size(); ++k) {
-    const Scalar angle = Scalar(seg.axes[k].sign) * q_joint[nt + static_cast<int>(k)];
-    rotate_about_own_axis(f.R_lab_seg, seg.axes[k].axis, Scalar(cos(angle)), Scalar(sin(angle)));
-  }
+  f.p_lab_origin.setZero();
+  apply_joint(seg, q_joint, f.R_lab_seg, f.p_lab_origin);
   return f;
 }
 
 /// Forward kinematics: the lab pose of every segment from the generalised coordinates `q`
-/// (length model.dof_count()) into `poses` (model.segment_count() frames, preallocated).
-template <typename Scalar>
-void forward_kinematics(const Model& model, const Scalar* q, SegmentFrame<Scalar>* poses) {
+/// (length model.dof_count()) into `poses` (model.segment_count() frames, preallocated);
+/// `record` as for apply_joint(), in the lab frame.
+template <typename Scalar, typename Record = detail::NoAxisRecord>
+void forward_kinematics(const Model& model, const Scalar* q, SegmentFrame<Scalar>* poses,
+                        Record&& record = {}) {
   for (std::size_t i = 0; i < model.segment_count(); ++i) {
     const Segment& s = model.segment(i);
-    const SegmentFrame<Scalar> rel = joint_pose(s, q + s.first_dof);
-    if (s.parent < 0) {
-      poses[i] = rel;
-    } else {
-      const SegmentFrame<Scalar>& p = poses[s.parent];
-      poses[i].R_lab_seg = p.R_lab_seg * rel.R_lab_seg;
-      poses[i].p_lab_origin = p.R_lab_seg * rel.p_lab_origin + p.p_lab_origin;
+    Eigen::Matrix<Scalar, 3, 3> R = Eigen::Matrix<Scalar, 3, 3>::Identity();
+    Eigen::Matrix<Scalar, 3, 1> o = Eigen::Matrix<Scalar, 3, 1>::Zero();
+    if (s.parent >= 0) {
+      R = poses[s.parent].R_lab_seg;
+      o = poses[s.parent].p_lab_origin;
     }
+    apply_joint(s, q + s.first_dof, R, o, record);
+    poses[i].R_lab_seg = R;
+    poses[i].p_lab_origin = o;
   }
 }
 
@@ -322,12 +353,13 @@ void forward_kinematics(const Model& model, const Scalar* q, SegmentFrame<Scalar
 template <typename Scalar>
 SegmentFrame<Scalar> segment_pose(const Model& model, const Scalar* q, int segment) {
   const Segment& s = model.segment(static_cast<std::size_t>(segment));
-  const SegmentFrame<Scalar> rel = joint_pose(s, q + s.first_dof);
-  if (s.parent < 0) return rel;
-  const SegmentFrame<Scalar> p = segment_pose(model, q, s.parent);
   SegmentFrame<Scalar> f;
-  f.R_lab_seg = p.R_lab_seg * rel.R_lab_seg;
-  f.p_lab_origin = p.R_lab_seg * rel.p_lab_origin + p.p_lab_origin;
+  if (s.parent < 0) {
+    f.p_lab_origin.setZero();
+  } else {
+    f = segment_pose(model, q, s.parent);
+  }
+  apply_joint(s, q + s.first_dof, f.R_lab_seg, f.p_lab_origin);
   return f;
 }
 

@@ -17,7 +17,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include <array>
 #include <cmath>
@@ -31,6 +30,8 @@
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/model.hpp"
 #include "gaitkin/pig/lower_body.hpp"
+#include "gaitkin/pig/trial_runner.hpp"
+#include "gaitkin/rigid_fit.hpp"
 #include "gaitkin/segment_frame.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
@@ -92,14 +93,6 @@ inline void pig_segment_poses(const PigData& d, std::array<SegmentFramed, kPigGo
     p[base + 2].R_lab_seg = d.foot[i].R_lab_seg;
     p[base + 2].p_lab_origin = d.centres[kLAJC + i];
   }
-}
-
-/// The nearest rotation to `M` (SVD, det +1).
-inline Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& M) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  return svd.matrixU() * D * svd.matrixV().transpose();
 }
 
 /// True for the two feet.
@@ -235,8 +228,7 @@ inline PigGomModel pig_gom_calibrate(const PigModel& pig, const Trial& static_tr
     g.joint = joint[s];
     g.offset_mm = s == 0 ? Eigen::Vector3d::Zero() : Eigen::Vector3d(sum_offset[s] / n);
     const bool knee_frame = (s == kPgLShank || s == kPgRShank) && joint[s] != JointType::Ball;
-    out.R_gom_pig[s] =
-        knee_frame ? Eigen::Matrix3d(detail::nearest_rotation(sum_R[s] / n)) : R_gom_pig[s];
+    out.R_gom_pig[s] = knee_frame ? Eigen::Matrix3d(nearest_rotation(sum_R[s] / n)) : R_gom_pig[s];
     // Plug-in-Gait's YXZ: flexion about the lateral Y axis, then X, then the long axis Z.
     switch (g.joint) {
       case JointType::Free:

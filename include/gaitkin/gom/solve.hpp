@@ -87,34 +87,11 @@ namespace detail {
 /// markers, and the cost over the valid markers (Data::valid, Data::measured).
 inline double evaluate(const Model& model, Data& d, const double* q, SegmentFramed* poses,
                        Eigen::Vector3d* axis, Eigen::Vector3d* point, Eigen::Vector3d* mlab) {
-  for (std::size_t i = 0; i < model.segment_count(); ++i) {
-    const Segment& s = model.segment(i);
-    const double* qj = q + s.first_dof;
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    Eigen::Vector3d o = Eigen::Vector3d::Zero();
-    if (s.parent >= 0) {
-      R = poses[s.parent].R_lab_seg;
-      o = poses[s.parent].p_lab_origin;
-    }
-    Eigen::Vector3d local = s.offset_mm;
-    const int nt = translation_count(s.joint);
-    for (int k = 0; k < nt; ++k) {
-      local[k] += qj[k];
-      axis[s.first_dof + k] = R.col(k);
-      point[s.first_dof + k] = o;
-    }
-    o += R * local;
-    for (std::size_t k = 0; k < s.axes.size(); ++k) {
-      const int a = static_cast<int>(s.axes[k].axis);
-      const int dof = s.first_dof + nt + static_cast<int>(k);
-      axis[dof] = s.axes[k].sign * R.col(a);
-      point[dof] = o;
-      const double angle = s.axes[k].sign * q[dof];
-      rotate_about_own_axis(R, s.axes[k].axis, std::cos(angle), std::sin(angle));
-    }
-    poses[i].R_lab_seg = R;
-    poses[i].p_lab_origin = o;
-  }
+  forward_kinematics(model, q, poses,
+                     [&](int dof, const Eigen::Vector3d& a, const Eigen::Vector3d& p) {
+                       axis[dof] = a;
+                       point[dof] = p;
+                     });
   double cost = 0.0;
   for (std::size_t m = 0; m < model.marker_count(); ++m) {
     const Marker& mk = model.markers()[m];

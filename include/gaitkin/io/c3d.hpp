@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/error.hpp"
 #include "gaitkin/io/detail/c3d_bytes.hpp"
 #include "gaitkin/io/detail/c3d_parameters.hpp"
@@ -123,7 +124,7 @@ inline float c3d_to_float(double v) noexcept {
 inline double c3d_unit_to_mm(const std::string& unit) {
   std::string u;
   for (char c : unit)
-    if (c != ' ') u.push_back(static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c));
+    if (c != ' ') u.push_back(gaitkin::detail::ascii_lower(c));
   if (u.empty() || u == "mm" || u == "millimeter" || u == "millimeters" || u == "millimetre" ||
       u == "millimetres")
     return 1.0;

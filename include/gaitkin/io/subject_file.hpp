@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/subject_json.hpp"
 #include "gaitkin/io/vsk.hpp"
@@ -16,9 +17,8 @@ namespace gaitkin::io {
 /// throws InvalidArgument naming the file for any other extension.
 inline SubjectMeasurements read_subject(const std::string& path) {
   const auto dot = path.rfind('.');
-  std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
-  for (char& c : ext)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  const std::string ext =
+      gaitkin::detail::ascii_lower(dot == std::string::npos ? std::string() : path.substr(dot + 1));
   if (ext == "vsk") return read_vsk(path);
   if (ext == "json") return read_subject_json(path);
   if (ext == "c3d") return subject_from_parameters(read_c3d(path).parameters);

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/error.hpp"
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/csv.hpp"
@@ -22,9 +23,8 @@ enum class TrialFormat { C3d, Trc, Csv, Mot };
 inline TrialFormat format_from_path(const std::string& path) {
   if (path == "-") return TrialFormat::Csv;
   const auto dot = path.rfind('.');
-  std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
-  for (char& c : ext)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  const std::string ext =
+      gaitkin::detail::ascii_lower(dot == std::string::npos ? std::string() : path.substr(dot + 1));
   if (ext == "c3d") return TrialFormat::C3d;
   if (ext == "trc") return TrialFormat::Trc;
   if (ext == "csv") return TrialFormat::Csv;

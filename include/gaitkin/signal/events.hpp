@@ -12,7 +12,6 @@
 #include <Eigen/Core>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -20,10 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/error.hpp"
-#include "gaitkin/signal/filter.hpp"
 #include "gaitkin/side.hpp"
+#include "gaitkin/signal/filter.hpp"
 #include "gaitkin/signal/gap_fill.hpp"
+#include "gaitkin/travel_direction.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin {
@@ -49,10 +50,6 @@ inline double event_time(double frame, double rate) { return (frame - 1.0) / rat
 inline double event_frame(double time_s, double rate) { return time_s * rate + 1.0; }
 
 namespace detail {
-inline std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 inline void sort_events(std::vector<GaitEvent>& e) {
   std::stable_sort(e.begin(), e.end(),
                    [](const GaitEvent& a, const GaitEvent& b) { return a.frame < b.frame; });
@@ -66,7 +63,7 @@ inline std::vector<GaitEvent> gait_events_from_trial(const Trial& trial) {
   trial.validate();
   std::vector<GaitEvent> out;
   for (const Event& e : trial.events) {
-    const std::string c = detail::lower(e.context), l = detail::lower(e.label);
+    const std::string c = detail::ascii_lower(e.context), l = detail::ascii_lower(e.label);
     if ((c != "left" && c != "right") || (l != "foot strike" && l != "foot off")) continue;
     GaitEvent g;
     g.side = c == "left" ? Side::Left : Side::Right;
@@ -211,38 +208,24 @@ inline EventDetectionInfo progression_direction(const Trial& trial,
     throw InvalidArgument(
         "gait event detection: expected a SACR marker or both LPSI and RPSI, got neither");
   }
-  // Travel: first to last visible sacrum sample, horizontal part.
-  std::optional<Eigen::Vector3d> first, last;
-  for (const auto& p : s)
-    if (p.allFinite()) {
-      if (!first) first = p;
-      last = p;
-    }
-  Eigen::Vector3d travel = Eigen::Vector3d::Zero();
-  if (first) travel = *last - *first;
-  travel.z() = 0;
-  if (travel.norm() >= options.min_travel_mm) {
-    info.progression = travel.normalized();
-    info.from_travel = true;
-    return info;
-  }
-  // Walking on the spot: the mean anterior direction of the pelvis (ASIS midpoint - sacrum).
   const auto lasi = detail::visible_marker(trial, "LASI"),
              rasi = detail::visible_marker(trial, "RASI");
-  Eigen::Vector3d anterior = Eigen::Vector3d::Zero();
-  if (lasi && rasi)
-    for (std::size_t f = 0; f < s.size(); ++f) {
-      const Eigen::Vector3d a = 0.5 * (trial.point(f, *lasi) + trial.point(f, *rasi)) - s[f];
-      if (a.allFinite()) anterior += a;
-    }
-  anterior.z() = 0;
-  if (!(anterior.norm() > 0))
+  const Eigen::Vector3d nan = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  const auto facing = [&](std::size_t f) -> Eigen::Vector3d {
+    if (!lasi || !rasi) return nan;
+    return 0.5 * (trial.point(f, *lasi) + trial.point(f, *rasi)) - s[f];
+  };
+  TravelDirectionOptions opt;
+  opt.min_travel_mm = options.min_travel_mm;
+  const TravelDirection w = travel_direction(
+      s.size(), [&](std::size_t f) { return s[f]; }, facing, opt);
+  if (!(w.direction.norm() > 0))
     throw InvalidArgument(detail::concat(
-        "gait event detection: expected the sacrum to travel at least ", options.min_travel_mm,
-        " mm or LASI and RASI to give the pelvis's direction, got ", travel.norm(),
-        " mm and no ASIS markers"));
-  info.progression = anterior.normalized();
-  info.from_travel = false;
+        "gait event detection: expected the sacrum to travel more than ", options.min_travel_mm,
+        " mm or LASI and RASI to give the pelvis's direction, got ",
+        std::isfinite(w.travel_mm) ? w.travel_mm : 0.0, " mm and no ASIS markers"));
+  info.progression = w.direction.normalized();
+  info.from_travel = w.from_travel;
   return info;
 }
 
@@ -254,7 +237,7 @@ inline EventDetectionInfo progression_direction(const Trial& trial,
 /// The heel marker is LHEE/RHEE, or LANK/RANK on a side whose trial has no visible heel
 /// marker (older Plug-in-Gait marker sets); the toe marker LTOE/RTOE. d is the horizontal
 /// part of the sacrum's displacement from its first to its last visible frame when it
-/// travels at least `min_travel_mm`, else the mean horizontal direction from the sacrum to
+/// travels more than `min_travel_mm`, else the mean horizontal direction from the sacrum to
 /// the ASIS midpoint (treadmill). The lab's Z axis is taken as vertical (C3D, Vicon).
 /// The signals are gap-bridged and low-passed as `options` say; an extremum must dominate
 /// +-window_s and exceed min_excursion_mm; its frame is refined by a parabola through three

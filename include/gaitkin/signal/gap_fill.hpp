@@ -9,7 +9,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +18,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
+#include "gaitkin/rigid_fit.hpp"
 #include "gaitkin/signal/spline.hpp"
 #include "gaitkin/trial.hpp"
 
@@ -181,48 +181,6 @@ inline GapFillReport spline_fill_gaps(Trial& trial, const SplineFillOptions& opt
     if (!m.gaps.empty()) report.markers.push_back(std::move(m));
   }
   return report;
-}
-
-/// A rigid motion p' = R p + t.
-struct RigidTransform {
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();
-  /// True when R and t are finite (a degenerate cluster gives NaN).
-  bool valid() const { return R.allFinite() && t.allFinite(); }
-};
-
-/// The rotation and translation that best map the points `from` onto `to` (3 x N, N >= 3,
-/// columns paired) in the least-squares sense, by the SVD of the cross-covariance with the
-/// reflection corrected: Soderkvist & Wedin (1993), J. Biomech. 26(12), eq. 10-13 (Kabsch
-/// 1976). NaN when the points are nearly collinear (second singular value of the centred
-/// `from` below 1e-9 of the first) or any is non-finite.
-inline RigidTransform fit_rigid_transform(const Eigen::Matrix3Xd& from,
-                                          const Eigen::Matrix3Xd& to) {
-  detail::check_size("fit_rigid_transform point count", from.cols(), to.cols());
-  if (from.cols() < 3)
-    detail::throw_expected("fit_rigid_transform points", "at least 3", from.cols());
-  RigidTransform T;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (!from.allFinite() || !to.allFinite()) {
-    T.R.setConstant(nan);
-    T.t.setConstant(nan);
-    return T;
-  }
-  const Eigen::Vector3d cf = from.rowwise().mean(), ct = to.rowwise().mean();
-  const Eigen::Matrix3Xd A = from.colwise() - cf, B = to.colwise() - ct;
-  const Eigen::JacobiSVD<Eigen::Matrix3Xd> shape(A, Eigen::ComputeThinU);
-  if (!(shape.singularValues()[1] > 1e-9 * shape.singularValues()[0])) {
-    T.R.setConstant(nan);
-    T.t.setConstant(nan);
-    return T;
-  }
-  const Eigen::Matrix3d C = B * A.transpose();  // cross-covariance
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(C, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-  D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
-  T.R = svd.matrixU() * D * svd.matrixV().transpose();
-  T.t = ct - T.R * cf;
-  return T;
 }
 
 /// Options of the rigid-body fill.
