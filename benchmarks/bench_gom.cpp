@@ -22,7 +22,7 @@
 #include "gaitkin/gom/plugin_gait_model.hpp"
 #include "gaitkin/gom/residuals.hpp"
 #include "gaitkin/gom/solve.hpp"
-#include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/model_json.hpp"
 #include "gaitkin/io/vsk.hpp"

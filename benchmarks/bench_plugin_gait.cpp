@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/vsk.hpp"
 #include "gaitkin/pig.hpp"
 

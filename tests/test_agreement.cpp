@@ -1,4 +1,5 @@
-// Tests of include/gaitkin/stats/agreement.hpp: column pairing, alignment on common times, average row.
+// Tests of include/gaitkin/stats/agreement.hpp: column pairing, alignment on common times, average
+// row.
 #include <catch2/catch.hpp>
 
 #include <cmath>

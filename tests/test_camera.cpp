@@ -1,6 +1,6 @@
-// Tests of include/gaitkin/kinect/camera.hpp and io/camera_json.hpp: back-projection against OpenCV's
-// undistortPointsIter run to convergence (tests/data/refvectors/backprojection.json), project
-// then back-project round trips, the radial fold-over, the thesis's Eq. 3.2 one-step
+// Tests of include/gaitkin/kinect/camera.hpp and io/camera_json.hpp: back-projection against
+// OpenCV's undistortPointsIter run to convergence (tests/data/refvectors/backprojection.json),
+// project then back-project round trips, the radial fold-over, the thesis's Eq. 3.2 one-step
 // "correction", hand-worked projections and the intrinsics JSON reader.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -11,8 +11,8 @@
 #include <sstream>
 #include <string>
 
-#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/io/camera_json.hpp"
+#include "gaitkin/kinect/camera.hpp"
 
 using gaitkin::Camera;
 using gaitkin::CameraIntrinsics;

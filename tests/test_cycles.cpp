@@ -6,8 +6,8 @@
 #include <cmath>
 #include <limits>
 
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/signal/cycles.hpp"
-#include "gaitkin/io/c3d.hpp"
 #include "support/synthetic_walker.hpp"
 
 namespace {

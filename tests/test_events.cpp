@@ -11,8 +11,8 @@
 #include <limits>
 #include <string>
 
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/signal/events.hpp"
-#include "gaitkin/io/c3d.hpp"
 #include "support/synthetic_walker.hpp"
 
 namespace {

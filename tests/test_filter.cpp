@@ -1,5 +1,5 @@
-// Tests of include/gaitkin/signal/filter.hpp against scipy (tests/data/refvectors/butterworth.json and
-// butterworth_more.json) and closed forms.
+// Tests of include/gaitkin/signal/filter.hpp against scipy (tests/data/refvectors/butterworth.json
+// and butterworth_more.json) and closed forms.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "gaitkin/gom/plugin_gait_model.hpp"
-#include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/vsk.hpp"
 
 // Ceres includes glog, whose CHECK() aborts; Catch's CHECK() must win in this file.

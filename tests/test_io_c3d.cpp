@@ -1,4 +1,4 @@
-// Tests of the C3D reader and writer (include/gaitkin/io/c3d.hpp).
+// Tests of the C3D reader and writer (include/gaitkin/io/c3d_reader.hpp, c3d_writer.hpp).
 //
 // Expected values come from outside the code under test: the facts c3d.org publishes about its
 // sample files (tests/data/c3d-formats/PROVENANCE.md), agreement between the six storage

@@ -1,7 +1,7 @@
-// Tests of include/gaitkin/kinect/image.hpp, ir_tracking.hpp, io/pgm.hpp and io/kinect_recording.hpp:
-// hand-made images (components, centroids, morphology), depth sampling, search-domain
-// expressions and presets, DOMAINS.csv and PGM round trips, and end-to-end tracking of a
-// synthetic recording (tests/support/kinect_renderer.hpp) against its ground truth.
+// Tests of include/gaitkin/kinect/image.hpp, ir_tracking.hpp, io/pgm.hpp and
+// io/kinect_recording.hpp: hand-made images (components, centroids, morphology), depth sampling,
+// search-domain expressions and presets, DOMAINS.csv and PGM round trips, and end-to-end tracking
+// of a synthetic recording (tests/support/kinect_renderer.hpp) against its ground truth.
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
@@ -12,9 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "gaitkin/kinect/image.hpp"
 #include "gaitkin/io/kinect_recording.hpp"
 #include "gaitkin/io/pgm.hpp"
+#include "gaitkin/kinect/image.hpp"
 #include "gaitkin/kinect/ir_tracking.hpp"
 #include "support/kinect_renderer.hpp"
 

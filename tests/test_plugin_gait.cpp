@@ -12,7 +12,7 @@
 #include <new>
 #include <string>
 
-#include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/vsk.hpp"
 #include "gaitkin/pig.hpp"
 #include "gaitkin/pig/joint_centres.hpp"

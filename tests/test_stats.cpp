@@ -1,5 +1,5 @@
-// Tests of include/gaitkin/stats/measures.hpp and detail/distributions.hpp: R (psych, epiR) and scipy
-// reference values (tests/data/refvectors), hand-checkable cases and degenerate input.
+// Tests of include/gaitkin/stats/measures.hpp and detail/distributions.hpp: R (psych, epiR) and
+// scipy reference values (tests/data/refvectors), hand-checkable cases and degenerate input.
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 

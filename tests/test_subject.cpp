@@ -13,7 +13,7 @@
 #include <sstream>
 #include <string>
 
-#include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/subject_json.hpp"
 #include "gaitkin/io/vsk.hpp"
 #include "gaitkin/parameters.hpp"

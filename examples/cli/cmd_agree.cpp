@@ -10,12 +10,12 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "gaitkin/stats/agreement.hpp"
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/detail/file.hpp"
 #include "gaitkin/io/svg.hpp"
 #include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/stats/agreement.hpp"
 
 namespace gaitkin::cli {
 namespace {

@@ -10,10 +10,10 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/svg.hpp"
 #include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/signal/cycles.hpp"
 
 namespace gaitkin::cli {
 namespace {

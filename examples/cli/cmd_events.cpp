@@ -9,8 +9,8 @@
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "gaitkin/signal/events.hpp"
 #include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/signal/events.hpp"
 
 namespace gaitkin::cli {
 

@@ -8,9 +8,9 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "gaitkin/io/trial_io.hpp"
 #include "gaitkin/signal/filter.hpp"
 #include "gaitkin/signal/gap_fill.hpp"
-#include "gaitkin/io/trial_io.hpp"
 
 namespace gaitkin::cli {
 

@@ -15,10 +15,68 @@
 
 namespace gaitkin {
 
-/// Base class of every exception gaitkin throws.
+namespace detail {
+/// `text` safe to print on a terminal: control bytes (0x00-0x1F, 0x7F), C1 controls
+/// (U+0080-U+009F) and bytes that are not valid UTF-8 become "\xNN" (one per byte); valid
+/// UTF-8 (a "Müller" in a path or label) and everything else stay as they are. Every gaitkin
+/// exception message passes through it, so a corrupt file cannot send escape sequences to the
+/// terminal through a label or parameter name it quotes.
+inline std::string printable(const std::string& text) {
+  static const char* const kHex = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  const auto escape = [&](unsigned char b) {
+    out += "\\x";
+    out += kHex[b >> 4];
+    out += kHex[b & 15];
+  };
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b < 0x20 || b == 0x7f) {
+      escape(b);
+      ++i;
+      continue;
+    }
+    if (b < 0x80) {
+      out += static_cast<char>(b);
+      ++i;
+      continue;
+    }
+    // A UTF-8 sequence: its length from the lead byte, then continuation bytes 10xxxxxx, no
+    // overlong form, no surrogate, at most U+10FFFF.
+    const std::size_t len = b >= 0xc2 && b <= 0xdf   ? 2
+                            : b >= 0xe0 && b <= 0xef ? 3
+                            : b >= 0xf0 && b <= 0xf4 ? 4
+                                                     : 0;
+    bool ok = len != 0 && i + len <= n;
+    std::uint32_t cp = len == 2 ? (b & 0x1fu) : len == 3 ? (b & 0x0fu) : (b & 0x07u);
+    for (std::size_t k = 1; ok && k < len; ++k) {
+      const auto c = static_cast<unsigned char>(text[i + k]);
+      ok = (c & 0xc0) == 0x80;
+      cp = (cp << 6) | (c & 0x3fu);
+    }
+    if (ok) {
+      ok = !(len == 3 && cp < 0x800) && !(len == 4 && cp < 0x10000) && cp <= 0x10ffff &&
+           !(cp >= 0xd800 && cp <= 0xdfff) && !(cp >= 0x80 && cp <= 0x9f);
+    }
+    if (!ok) {
+      escape(b);
+      ++i;
+      continue;
+    }
+    out.append(text, i, len);
+    i += len;
+  }
+  return out;
+}
+}  // namespace detail
+
+/// Base class of every exception gaitkin throws. The message is made printable
+/// (detail::printable()): names quoted from a file cannot carry terminal control bytes.
 class Error : public std::runtime_error {
  public:
-  explicit Error(const std::string& what) : std::runtime_error(what) {}
+  explicit Error(const std::string& what) : std::runtime_error(detail::printable(what)) {}
 };
 
 /// A function was called with an argument it cannot accept (wrong size, impossible option).

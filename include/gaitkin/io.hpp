@@ -4,7 +4,8 @@
 /// Kinect recordings and SVG plots. The only part of gaitkin that touches files.
 #pragma once
 
-#include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
+#include "gaitkin/io/c3d_writer.hpp"
 #include "gaitkin/io/camera_json.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/kinect_recording.hpp"

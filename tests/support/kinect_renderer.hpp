@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "gaitkin/kinect/camera.hpp"
-#include "gaitkin/kinect/image.hpp"
 #include "gaitkin/io/kinect_recording.hpp"
 #include "gaitkin/io/pgm.hpp"
+#include "gaitkin/kinect/camera.hpp"
+#include "gaitkin/kinect/image.hpp"
 #include "gaitkin/kinect/skeleton.hpp"
 
 namespace gaitkin_test {

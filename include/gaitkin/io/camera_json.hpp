@@ -17,9 +17,9 @@
 #include <string>
 #include <string_view>
 
-#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/io/subject_json.hpp"
+#include "gaitkin/kinect/camera.hpp"
 
 namespace gaitkin::io {
 

@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/io/pgm.hpp"
+#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/kinect/ir_tracking.hpp"
 #include "gaitkin/kinect/skeleton.hpp"
 #include "gaitkin/table.hpp"

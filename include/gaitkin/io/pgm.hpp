@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/kinect/image.hpp"
 #include "gaitkin/io/detail/file.hpp"
 #include "gaitkin/io/detail/text.hpp"
+#include "gaitkin/kinect/image.hpp"
 
 namespace gaitkin::io {
 

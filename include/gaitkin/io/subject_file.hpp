@@ -6,7 +6,7 @@
 #include <string>
 
 #include "gaitkin/detail/ascii.hpp"
-#include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/subject_json.hpp"
 #include "gaitkin/io/vsk.hpp"
 #include "gaitkin/subject.hpp"

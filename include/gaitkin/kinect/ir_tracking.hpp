@@ -25,8 +25,8 @@
 #include <utility>
 #include <vector>
 
-#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/error.hpp"
+#include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/kinect/image.hpp"
 #include "gaitkin/kinect/skeleton.hpp"
 

@@ -18,8 +18,8 @@
 #include <limits>
 #include <vector>
 
-#include "gaitkin/stats/detail/distributions.hpp"
 #include "gaitkin/error.hpp"
+#include "gaitkin/stats/detail/distributions.hpp"
 
 namespace gaitkin::stats {
 
