@@ -26,19 +26,22 @@ cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
 cmake --build build/release -j "$jobs"
 (cd build/release && ctest --output-on-failure -j "$jobs") || status=1
 
-echo "== Sanitizer build (ASan + UBSan, -O1, no benchmarks or examples)"
+echo "== Sanitizer build (ASan + UBSan, -O1: the library's tests; no CLI, benchmarks or examples)"
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # Debug keeps assertions on; its default -g is replaced by -g1 (line tables only: a third less
 # compile time and a quarter of the object size of full debug information, same stack traces).
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
   -DCMAKE_CXX_FLAGS="-O1 $san" -DCMAKE_EXE_LINKER_FLAGS="$san" \
   -DGAITKIN_BUILD_BENCHMARKS=OFF -DGAITKIN_BUILD_EXAMPLES=OFF -DGAITKIN_HEADER_CHECK=OFF \
-  -DGAITKIN_SANITIZE=ON
+  -DGAITKIN_BUILD_CLI=OFF -DGAITKIN_SANITIZE=ON
 cmake --build build/sanitize -j "$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# The consumer tests run in the Release tree only: they build outside our flags.
-(cd build/sanitize && ctest --output-on-failure -j "$jobs" -E '^consumer_') || status=1
+# Release only (docs/performance.md, "The test command"): the consumer tests (they build outside
+# our flags), the include-rule scripts (no C++ runs), and the command line's end-to-end tests
+# (the CLI is not built here; its code is the library's, which the tests above run under the
+# sanitizers). Heavy end-to-end tests added later (Python, the browser, batch kills) belong here.
+(cd build/sanitize && ctest --output-on-failure -j "$jobs" -E '^(consumer_|include_rules)') || status=1
 
 if [ $status -ne 0 ]; then
   echo "test.sh: FAILED"

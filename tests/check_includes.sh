@@ -9,59 +9,54 @@
 set -u
 inc="$1/include/gaitkin"
 [ -d "$inc" ] || { echo "check_includes.sh: no include/gaitkin under '$1'"; exit 2; }
-
-# Domain of a header path relative to include/gaitkin: its folder, "foundation" for the
-# top-level headers and detail/, "umbrella" for the per-folder umbrella headers.
-domain_of() {
-  case "$1" in
-    pig/* | signal/* | stats/* | kinect/* | io/* | gom/*) echo "${1%%/*}" ;;
-    gaitkin.hpp | pig.hpp | signal.hpp | stats.hpp | kinect.hpp | io.hpp | gom.hpp) echo umbrella ;;
-    *) echo foundation ;;
-  esac
-}
-# The domains a domain may include (besides itself and the standard library and Eigen).
-allowed() {
-  case "$1" in
-    foundation) echo "foundation" ;;
-    pig) echo "foundation" ;;
-    signal) echo "foundation" ;;
-    stats) echo "foundation signal" ;;
-    kinect) echo "foundation pig" ;;
-    gom) echo "foundation pig signal" ;;
-    io) echo "foundation pig signal stats kinect" ;;
-    umbrella) echo "foundation pig signal stats kinect io gom umbrella" ;;
-  esac
-}
-# io/model_json.hpp reads chain models: it may include gom/model.hpp, which needs Eigen only.
-exception() { [ "$1" = io/model_json.hpp ] && [ "$2" = gom/model.hpp ]; }
-
-fail=0
-count=0
-while IFS= read -r f; do
-  rel=${f#"$inc"/}
-  d=$(domain_of "$rel")
-  ok="$d $(allowed "$d")"
-  count=$((count + 1))
-  while IFS= read -r target; do
-    [ -n "$target" ] || continue
-    td=$(domain_of "$target")
-    if [[ " $ok " != *" $td "* ]] && ! exception "$rel" "$target"; then
-      echo "$rel ($d) includes gaitkin/$target ($td): not allowed for $d"
-      fail=1
-    fi
-  done < <(sed -nE 's@^[[:space:]]*#[[:space:]]*include[[:space:]]*[<"]gaitkin/([^">]+)[">].*@\1@p' "$f")
-  if [ "$d" != io ] && [ "$d" != gom ] && [ "$d" != umbrella ] || [ "$rel" = gaitkin.hpp ]; then
-    if grep -nE '#[[:space:]]*include *[<"]gaitkin/(io|gom)[/.]' "$f"; then
-      echo "core header includes io/ or gom/: $rel"; fail=1
-    fi
-    if grep -nE '#[[:space:]]*include *<(fstream|cstdio|filesystem|pugixml.hpp|nlohmann/)' "$f"; then
-      echo "core header touches files or I/O libraries: $rel"; fail=1
-    fi
-  fi
-  if [ "$d" != gom ] && [ "$rel" != gom.hpp ] && grep -nE '#[[:space:]]*include *[<"]ceres/' "$f"; then
-    echo "Ceres outside gom/: $rel"; fail=1
-  fi
-done < <(find "$inc" -name '*.hpp' | sort)
-
-[ $fail -eq 0 ] && echo "include rules hold for $count headers"
-exit $fail
+cd "$inc" || exit 2
+# One pass over every #include line of every header (file:line:text), judged by awk.
+find . -name '*.hpp' | sed 's@^\./@@' | sort >/tmp/gaitkin_headers.$$
+count=$(wc -l </tmp/gaitkin_headers.$$)
+xargs grep -HnE '^[[:space:]]*#[[:space:]]*include' </tmp/gaitkin_headers.$$ | awk -v count="$count" '
+  # Domain of a header path relative to include/gaitkin: its folder, "foundation" for the
+  # top-level headers and detail/, "umbrella" for the per-folder umbrella headers.
+  function domain(p) {
+    if (p ~ /^(pig|signal|stats|kinect|io|gom)\//) { sub(/\/.*/, "", p); return p }
+    if (p ~ /^(gaitkin|pig|signal|stats|kinect|io|gom)\.hpp$/) return "umbrella"
+    return "foundation"
+  }
+  BEGIN {
+    # The domains each domain may include besides itself (and the standard library, Eigen).
+    allow["foundation"] = " foundation "
+    allow["pig"] = " foundation "
+    allow["signal"] = " foundation "
+    allow["stats"] = " foundation signal "
+    allow["kinect"] = " foundation pig "
+    allow["gom"] = " foundation pig signal "
+    allow["io"] = " foundation pig signal stats kinect "
+    allow["umbrella"] = " foundation pig signal stats kinect io gom umbrella "
+    fail = 0
+  }
+  {
+    file = $0; sub(/:.*/, "", file)
+    text = $0; sub(/^[^:]*:[0-9]+:/, "", text)
+    d = domain(file)
+    core = (d != "io" && d != "gom" && d != "umbrella") || file == "gaitkin.hpp"
+    if (match(text, /[<"]gaitkin\/[^">]+[">]/)) {
+      target = substr(text, RSTART + 9, RLENGTH - 10)
+      td = domain(target)
+      # io/model_json.hpp reads chain models: it may include gom/model.hpp (Eigen only).
+      exception = file == "io/model_json.hpp" && target == "gom/model.hpp"
+      if (td != d && index(allow[d], " " td " ") == 0 && !exception) {
+        print file " (" d ") includes gaitkin/" target " (" td "): not allowed for " d; fail = 1
+      }
+      if (core && target ~ /^(io|gom)([\/.])/) { print "core header includes io/ or gom/: " file; fail = 1 }
+    }
+    if (core && text ~ /[<"](fstream|cstdio|filesystem|pugixml\.hpp|nlohmann\/)/) {
+      print "core header touches files or I/O libraries: " file; fail = 1
+    }
+    if (d != "gom" && file != "gom.hpp" && text ~ /[<"]ceres\//) { print "Ceres outside gom/: " file; fail = 1 }
+  }
+  END {
+    if (!fail) print "include rules hold for " count " headers"
+    exit fail
+  }'
+status=$?
+rm -f /tmp/gaitkin_headers.$$
+exit $status
