@@ -57,7 +57,11 @@ if(GAITKIN_HAVE_CERES)
   gaitkin_add_test(test_gom_plugin_gait test_gom_plugin_gait.cpp LIBS gaitkin::gom gaitkin::io)
 endif()
 
-# ---- every public header compiles on its own ----------------------------
+# ---- every public header compiles and links on its own ----------------------
+# One translation unit per header, compiled with -fkeep-inline-functions (every inline function
+# of the header is emitted) and, for headers whose entry points are templates, a probe from
+# header_probes/ that instantiates them; all linked into one program. A header that uses a
+# function its own includes only declare fails to link. See header_probes/README.md.
 if(GAITKIN_HEADER_CHECK)
   file(GLOB_RECURSE _headers RELATIVE "${PROJECT_SOURCE_DIR}/include"
        CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/gaitkin/*.hpp")
@@ -65,19 +69,40 @@ if(GAITKIN_HEADER_CHECK)
   foreach(_h IN LISTS _headers)
     string(MAKE_C_IDENTIFIER "${_h}" _id)
     # gom/ headers need Ceres; skip them when it was not found.
-    if(_h MATCHES "^gaitkin/gom/" AND NOT GAITKIN_HAVE_CERES)
+    if(_h MATCHES "^gaitkin/gom[/.]" AND NOT GAITKIN_HAVE_CERES)
       continue()
     endif()
+    set(_probe "")
+    set(_probe_file "${CMAKE_CURRENT_SOURCE_DIR}/header_probes/${_h}.inc")
+    if(EXISTS "${_probe_file}")
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${_probe_file}")
+      file(READ "${_probe_file}" _probe)
+    endif()
     set(_tu "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
-    file(CONFIGURE OUTPUT "${_tu}" CONTENT "#include <${_h}>\n#include <${_h}>\nint gaitkin_header_check_${_id}() { return 0; }\n")
+    file(CONFIGURE OUTPUT "${_tu}" CONTENT "#include <${_h}>\n#include <${_h}>\n${_probe}\n")
     list(APPEND _tus "${_tu}")
+    # Not for io/: with every inline function of <filesystem> emitted, libstdc++ 12's
+    # path::_List::type, which libstdc++.so does not export, is left undefined (a false alarm).
+    if(NOT _h MATCHES "^gaitkin/io[/.]")
+      set_source_files_properties("${_tu}" PROPERTIES COMPILE_OPTIONS "-fkeep-inline-functions")
+    endif()
   endforeach()
-  add_library(gaitkin_header_check OBJECT ${_tus})
+  file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/header_check/main.cpp" CONTENT "int main() { return 0; }\n")
+  add_executable(gaitkin_header_check ${_tus} "${CMAKE_CURRENT_BINARY_DIR}/header_check/main.cpp")
   target_link_libraries(gaitkin_header_check PRIVATE gaitkin::gaitkin)
   gaitkin_project_options(gaitkin_header_check)
-  # A compile check only: no optimisation, so the 50-odd translation units build quickly.
+  # A compile-and-link check only: no optimisation, so the 60-odd translation units build quickly.
   target_compile_options(gaitkin_header_check PRIVATE -O0)
+  # -fkeep-inline-functions emits unused static helpers of the headers too.
+  target_compile_options(gaitkin_header_check PRIVATE -Wno-unused-function)
 endif()
+
+# ---- integer scalars do not compile (deg_to_rad(90) would return 0) ---------
+add_test(NAME compile_fail_integer_scalar
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+          -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/integer_scalar.cpp
+          "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${EIGEN3_INCLUDE_DIR}" -DCASES=6
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/run.cmake)
 
 # ---- the include rules of docs/architecture.md ------------------------------
 add_test(NAME include_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh ${PROJECT_SOURCE_DIR})

@@ -270,6 +270,33 @@ TEST_CASE("non-rotation input has a documented behaviour", "[rotation]") {
   CHECK(gaitkin::euler_angles(scaled, Sequence::YXZ).allFinite());
 }
 
+TEMPLATE_TEST_CASE("a NaN in any of the nine entries gives three NaN angles, every sequence",
+                   "[rotation][nan]", double, float) {
+  using Mat = Eigen::Matrix<TestType, 3, 3>;
+  // Three rotations: a generic one, one at Tait-Bryan lock (middle angle 90 deg) and one at
+  // proper-Euler lock (middle angle 0): the lock tests read only some entries, so a NaN in
+  // the others must still reach the result.
+  const Eigen::Vector3d poses[3] = {{0.3, -0.4, 1.1}, {0.3, M_PI / 2, 0.0}, {0.3, 0.0, 0.0}};
+  const TestType nan = std::numeric_limits<TestType>::quiet_NaN();
+  int cases = 0;
+  for (Sequence seq : gaitkin::kAllSequences) {
+    for (const Eigen::Vector3d& a : poses) {
+      const Mat R = gaitkin::rotation_from_euler(a, seq).template cast<TestType>();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          Mat m = R;
+          m(r, c) = nan;
+          const auto angles = gaitkin::euler_angles(m, seq);
+          INFO(gaitkin::to_string(seq)
+               << " entry (" << r << "," << c << ") pose " << a.transpose());
+          CHECK(angles.array().isNaN().all());
+          ++cases;
+        }
+    }
+  }
+  CHECK(cases == 12 * 3 * 9);
+}
+
 TEST_CASE("relative rotation is R_prox^T R_dist", "[rotation]") {
   std::mt19937 rng(7);
   const Eigen::Matrix3d R_lab_pelvis = random_rotation<double>(rng);

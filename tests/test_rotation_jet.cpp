@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include "gaitkin/rotation.hpp"
 
@@ -64,4 +65,22 @@ TEST_CASE("relative_rotation and axis_rotation differentiate with Jet", "[rotati
   CHECK(rel(0, 0).v[0] == Approx(0.0).margin(1e-15));
   CHECK(rel(0, 0).v[1] == Approx(-std::sin(0.5)).margin(1e-15));
   CHECK(rel(0, 2).v[1] == Approx(std::cos(0.5)).margin(1e-15));
+}
+
+TEST_CASE("a NaN value in any entry gives NaN Jet angles, every sequence", "[rotation][jet][nan]") {
+  int cases = 0;
+  for (Sequence seq : gaitkin::kAllSequences) {
+    const Eigen::Matrix3d R =
+        gaitkin::rotation_from_euler(Eigen::Vector3d(0.2, M_PI / 2, 0.1), seq);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        Eigen::Matrix<Jet3, 3, 3> m = R.cast<Jet3>();
+        m(r, c) = Jet3(std::numeric_limits<double>::quiet_NaN(), 0);
+        const auto angles = gaitkin::euler_angles(m, seq);
+        INFO(gaitkin::to_string(seq) << " entry (" << r << "," << c << ")");
+        for (int k = 0; k < 3; ++k) CHECK(std::isnan(angles[k].a));
+        ++cases;
+      }
+  }
+  CHECK(cases == 12 * 9);
 }

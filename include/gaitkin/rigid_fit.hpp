@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "gaitkin/error.hpp"
+#include "gaitkin/rotation.hpp"
 
 namespace gaitkin {
 
@@ -27,7 +28,7 @@ namespace detail {
 /// R = U diag(1, 1, det(U V^T)) V^T from the SVD of `M` (the reflection corrected).
 inline Eigen::Matrix3d rotation_from_svd(const Eigen::JacobiSVD<Eigen::Matrix3d>& svd) {
   const Eigen::Matrix3d U = svd.matrixU(), V = svd.matrixV();
-  const Eigen::Vector3d d(1.0, 1.0, (U * V.transpose()).determinant() < 0.0 ? -1.0 : 1.0);
+  const Eigen::Vector3d d(1.0, 1.0, determinant3(U * V.transpose()) < 0.0 ? -1.0 : 1.0);
   return U * d.asDiagonal() * V.transpose();
 }
 }  // namespace detail

@@ -120,16 +120,27 @@ inline Sequence sequence_from_string(const std::string& name) {
 namespace detail {
 template <typename T>
 using EnableIfNotEigen = std::enable_if_t<!std::is_base_of<Eigen::EigenBase<T>, T>::value, int>;
+
+/// True for the scalars an angle can be: anything but an integer or bool (double, float,
+/// long double, ceres::Jet). `deg_to_rad(90)` would otherwise deduce int and return 0.
+template <typename Scalar>
+inline constexpr bool kAngleScalar = !std::is_integral<Scalar>::value;
+#define GAITKIN_REQUIRE_ANGLE_SCALAR(Scalar)                                                    \
+  static_assert(::gaitkin::detail::kAngleScalar<Scalar>,                                        \
+                "gaitkin: angles and rotations need a floating-point scalar (double, float or " \
+                "ceres::Jet), got an integer type: write 90.0, not 90")
 }  // namespace detail
 
 /// Degrees to radians.
 template <typename Scalar, detail::EnableIfNotEigen<Scalar> = 0>
 Scalar deg_to_rad(const Scalar& deg) {
+  GAITKIN_REQUIRE_ANGLE_SCALAR(Scalar);
   return deg * Scalar(M_PI / 180.0);
 }
 /// Radians to degrees.
 template <typename Scalar, detail::EnableIfNotEigen<Scalar> = 0>
 Scalar rad_to_deg(const Scalar& rad) {
+  GAITKIN_REQUIRE_ANGLE_SCALAR(Scalar);
   return rad * Scalar(180.0 / M_PI);
 }
 /// Degrees to radians, element-wise on a fixed-size vector.
@@ -137,6 +148,7 @@ template <typename Derived>
 Eigen::Matrix<typename Derived::Scalar, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime>
 deg_to_rad(const Eigen::MatrixBase<Derived>& deg) {
   using Scalar = typename Derived::Scalar;
+  GAITKIN_REQUIRE_ANGLE_SCALAR(Scalar);
   return deg * Scalar(M_PI / 180.0);
 }
 /// Radians to degrees, element-wise on a fixed-size vector.
@@ -144,12 +156,14 @@ template <typename Derived>
 Eigen::Matrix<typename Derived::Scalar, Derived::RowsAtCompileTime, Derived::ColsAtCompileTime>
 rad_to_deg(const Eigen::MatrixBase<Derived>& rad) {
   using Scalar = typename Derived::Scalar;
+  GAITKIN_REQUIRE_ANGLE_SCALAR(Scalar);
   return rad * Scalar(180.0 / M_PI);
 }
 
 /// Active right-handed rotation by `angle` (radians) about a coordinate axis.
 template <typename Scalar>
 Eigen::Matrix<Scalar, 3, 3> axis_rotation(Axis axis, const Scalar& angle) {
+  GAITKIN_REQUIRE_ANGLE_SCALAR(Scalar);
   using std::cos;
   using std::sin;
   const Scalar c = cos(angle), s = sin(angle);
@@ -174,6 +188,7 @@ template <typename Derived>
 Eigen::Matrix<typename Derived::Scalar, 3, 3> rotation_from_euler(
     const Eigen::MatrixBase<Derived>& angles, Sequence seq) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3);
+  GAITKIN_REQUIRE_ANGLE_SCALAR(typename Derived::Scalar);
   const auto a = detail::sequence_axes(seq);
   return axis_rotation(static_cast<Axis>(a.i), angles[0]) *
          axis_rotation(static_cast<Axis>(a.j), angles[1]) *
@@ -206,6 +221,7 @@ Eigen::Matrix<typename Derived::Scalar, 3, 1> euler_angles(const Eigen::MatrixBa
                                                            Sequence seq) {
   EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3);
   using Scalar = typename Derived::Scalar;
+  GAITKIN_REQUIRE_ANGLE_SCALAR(Scalar);
   using std::abs;
   using std::atan2;
   using std::cos;
@@ -272,6 +288,12 @@ Eigen::Matrix<typename Derived::Scalar, 3, 1> euler_angles(const Eigen::MatrixBa
     const Scalar m_jk = c0 * R(j, k) + s * s0 * R(k, k);
     a2 = atan2(-s * m_jk, m_jj);
   }
+  // A NaN entry anywhere makes all three angles NaN. Without this, NaN in an entry that only
+  // the lock test reads (R(i,j) for Tait-Bryan) makes that test false, and the lock branch
+  // returns finite angles from the other entries. The sum of the nine entries is NaN exactly
+  // when one is NaN (or +inf and -inf meet); for a Jet its value part decides.
+  const Scalar sum = R.sum();
+  if (!(sum == sum)) return Eigen::Matrix<Scalar, 3, 1>::Constant(sum);
   return {a0, a1, a2};
 }
 
@@ -281,12 +303,24 @@ Eigen::Matrix<typename Derived::Scalar, 3, 1> euler_angles(const Eigen::MatrixBa
   return euler_angles(R, Seq);
 }
 
+/// The determinant of a 3x3 matrix by the triple product, written out: Eigen's
+/// determinant() lives in <Eigen/LU>, which gaitkin's foundation headers do not include (a
+/// program including only them must link).
+template <typename Derived>
+typename Derived::Scalar determinant3(const Eigen::MatrixBase<Derived>& M) {
+  EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3);
+  return M(0, 0) * (M(1, 1) * M(2, 2) - M(1, 2) * M(2, 1)) -
+         M(0, 1) * (M(1, 0) * M(2, 2) - M(1, 2) * M(2, 0)) +
+         M(0, 2) * (M(1, 0) * M(2, 1) - M(1, 1) * M(2, 0));
+}
+
 /// Largest absolute entry of R^T R - I and |det R - 1|: how far R is from a rotation.
 template <typename Derived>
 double orthonormality_error(const Eigen::MatrixBase<Derived>& R) {
+  EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3);
   const Eigen::Matrix3d Rd = R.template cast<double>();
   const double e = (Rd.transpose() * Rd - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  return std::max(e, std::abs(Rd.determinant() - 1.0));
+  return std::max(e, std::abs(determinant3(Rd) - 1.0));
 }
 
 /// euler_angles() after checking that R is a rotation to `tolerance` (orthonormal with
