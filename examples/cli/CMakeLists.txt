@@ -1,6 +1,11 @@
-# The `gaitkin` command: one file per subcommand, each a thin layer over the public API.
+# The `gaitkin` command: one file per subcommand, each a thin layer over the public API, parsed
+# by CLI11 (Debian: libcli11-dev, header-only; its imported target's headers are system headers).
+find_package(CLI11 CONFIG REQUIRED)
+
 add_executable(gaitkin_cli
   main.cpp
+  cli.cpp
+  common.cpp
   cmd_agree.cpp
   cmd_angles.cpp
   cmd_convert.cpp
@@ -10,17 +15,41 @@ add_executable(gaitkin_cli
   cmd_info.cpp
   cmd_kinect.cpp
 )
-# The subcommands include the same headers: compiled in two unity batches the command builds in
+# The subcommands include the same headers: compiled in unity batches the command builds in
 # about half the CPU time of one translation unit per file (docs/performance.md).
-set_target_properties(gaitkin_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 5)
-if(GAITKIN_HAVE_CERES)
-  target_sources(gaitkin_cli PRIVATE cmd_angles_gom.cpp)
-  target_compile_definitions(gaitkin_cli PRIVATE GAITKIN_CLI_HAVE_GOM=1)
-endif()
-set_target_properties(gaitkin_cli PROPERTIES OUTPUT_NAME gaitkin)
-target_link_libraries(gaitkin_cli PRIVATE gaitkin::gaitkin)
+set_target_properties(gaitkin_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6
+                                             OUTPUT_NAME gaitkin)
+# core and io only: never Ceres (gaitkin::gaitkin would bring gaitkin::gom and its libraries).
+target_link_libraries(gaitkin_cli PRIVATE gaitkin::core gaitkin::io CLI11::CLI11)
 target_include_directories(gaitkin_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaitkin_project_options(gaitkin_cli)
+
+# --method gom|segment: a module the executable dlopen()s only for that path (gom_module.cpp),
+# next to the executable in the build tree, in <libdir>/gaitkin/ when installed.
+if(GAITKIN_HAVE_CERES)
+  add_library(gaitkin_cli_gom MODULE cmd_angles_gom.cpp common.cpp)
+  set_target_properties(gaitkin_cli_gom PROPERTIES
+    PREFIX "" OUTPUT_NAME gaitkin-gom
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    UNITY_BUILD ON)
+  target_link_libraries(gaitkin_cli_gom PRIVATE gaitkin::core gaitkin::io gaitkin::gom)
+  target_include_directories(gaitkin_cli_gom PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gaitkin_project_options(gaitkin_cli_gom)
+
+  target_sources(gaitkin_cli PRIVATE gom_module.cpp)
+  file(RELATIVE_PATH _gaitkin_module_dir "${CMAKE_INSTALL_FULL_BINDIR}"
+       "${CMAKE_INSTALL_FULL_LIBDIR}/gaitkin")
+  target_compile_definitions(gaitkin_cli PRIVATE GAITKIN_CLI_HAVE_GOM=1
+                                                 GAITKIN_CLI_MODULE_DIR="${_gaitkin_module_dir}")
+  target_link_libraries(gaitkin_cli PRIVATE ${CMAKE_DL_LIBS})
+  # Building the command builds its module, so the tests and `gaitkin angles --method gom` work.
+  add_dependencies(gaitkin_cli gaitkin_cli_gom)
+endif()
+
 if(GAITKIN_INSTALL)
   install(TARGETS gaitkin_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(GAITKIN_HAVE_CERES)
+    install(TARGETS gaitkin_cli_gom LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gaitkin)
+  endif()
 endif()

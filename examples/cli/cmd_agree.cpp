@@ -8,14 +8,14 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
-#include "gaitkin/stats/agreement.hpp"
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/detail/file.hpp"
 #include "gaitkin/io/svg.hpp"
 #include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/stats/agreement.hpp"
 
 namespace gaitkin::cli {
 namespace {
@@ -158,55 +158,33 @@ void write_plots(const std::string& dir, const AgreementRow& r, const std::strin
                   std::move(q));
 }
 
-}  // namespace
+struct AgreeOptions {
+  std::string reference, test, columns, format = "md", plot;
+  long resample = 0;
+  double offset_s = 0;
+};
 
-int run_agree(const std::vector<std::string>& argv) {
-  const Args a =
-      parse_args(argv, {"--help"}, {"--columns", "--resample", "--offset", "--format", "--plot"});
-  if (a.flag("--help")) {
-    std::printf(
-        "usage: gaitkin agree REFERENCE TEST [--columns LHipAngles_X,...] [--resample N]\n"
-        "                     [--offset SECONDS] [--format md|csv|json] [--plot DIR]\n\n"
-        "Agreement of a test system with a reference, column by column: N, Pearson r, Lin's CCC,\n"
-        "ICC(A,1) and ICC(C,1) with 95 %% intervals, RMSE, bias (mean TEST - REF) and "
-        "Bland-Altman\n"
-        "limits, then the average over the columns. Inputs: gaitkin CSV, Vicon Nexus CSV export\n"
-        "or C3D; columns pair by name without the subject prefix (Test:LHipAngles X is\n"
-        "LHipAngles_X). Without --resample the rows pair one to one; --resample N puts both on N\n"
-        "evenly spaced times over their common range, TEST's times shifted by --offset.\n"
-        "--plot DIR writes DIR/<column>_overlay.svg and DIR/<column>_bland_altman.svg.\n");
-    return 0;
-  }
-  if (a.positional.size() != 2) throw UsageError("expected REFERENCE and TEST");
-  const std::string format = a.get("--format", "md");
-  if (format != "md" && format != "csv" && format != "json")
-    throw UsageError("--format: expected md, csv or json, got '" + format + "'");
+int run_agree(const AgreeOptions& a) {
   AgreementOptions o;
-  if (a.has("--columns")) o.columns = split_commas(a.get("--columns"));
-  if (a.has("--resample")) {
-    const double n = a.number("--resample", 0);
-    if (!(n >= 2) || n != std::floor(n) || n > 1e7)
-      throw UsageError("--resample: expected a whole number of points >= 2, got '" +
-                       a.get("--resample") + "'");
-    o.resample = static_cast<std::size_t>(n);
-  }
-  o.offset_s = a.number("--offset", 0.0);
-  if (!std::isfinite(o.offset_s)) throw UsageError("--offset: expected a finite number of seconds");
+  if (!a.columns.empty()) o.columns = split_commas(a.columns);
+  if (a.resample > 0) o.resample = static_cast<std::size_t>(a.resample);
+  o.offset_s = a.offset_s;
 
-  const Table ref = read_angle_table(a.positional[0]);
-  const Table test = read_angle_table(a.positional[1]);
+  const Table ref = read_angle_table(a.reference);
+  const Table test = read_angle_table(a.test);
   const std::vector<AgreementRow> rows = compare_tables(ref, test, o);
   const AgreementRow avg = average_row(rows);
-  if (a.has("--plot")) {
-    const std::string dir = a.get("--plot");
+  if (!a.plot.empty()) {
+    const std::string& dir = a.plot;
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw IoError(dir, "cannot create the plot folder: " + ec.message());
-    const std::string ref_name = std::filesystem::path(a.positional[0]).filename().string();
-    const std::string test_name = std::filesystem::path(a.positional[1]).filename().string();
+    const std::string ref_name = std::filesystem::path(a.reference).filename().string();
+    const std::string test_name = std::filesystem::path(a.test).filename().string();
     for (const AgreementRow& r : rows) write_plots(dir, r, ref_name, test_name);
   }
 
+  const std::string& format = a.format;
   if (format == "json") {
     nlohmann::ordered_json out = nlohmann::ordered_json::array();
     for (const AgreementRow& r : rows) out.push_back(row_json(r));
@@ -239,6 +217,47 @@ int run_agree(const std::vector<std::string>& argv) {
     print_markdown(std::cout, rows, avg);
   }
   return 0;
+}
+
+}  // namespace
+
+Command add_agree(CLI::App& app) {
+  auto o = std::make_shared<AgreeOptions>();
+  CLI::App* sub = add_command(
+      app, "agree", "agreement statistics of two systems' angles (r, CCC, ICC, RMSE, Bland-Altman)",
+      "gaitkin agree REFERENCE TEST [--columns LHipAngles_X,...] [--resample N]\n"
+      "                     [--offset SECONDS] [--format md|csv|json] [--plot DIR]",
+      "Agreement of a test system with a reference, column by column: N, Pearson r, Lin's CCC,\n"
+      "ICC(A,1) and ICC(C,1) with 95 % intervals, RMSE, bias (mean TEST - REF) and Bland-Altman\n"
+      "limits, then the average over the columns. Inputs: gaitkin CSV, Vicon Nexus CSV export\n"
+      "or C3D; columns pair by name without the subject prefix (Test:LHipAngles X is\n"
+      "LHipAngles_X). Without --resample the rows pair one to one.\n");
+  add_input(sub, "REFERENCE", o->reference, "the reference system's angles: .csv or .c3d");
+  add_input(sub, "TEST", o->test, "the test system's angles: .csv or .c3d");
+  sub->add_option("--columns", o->columns,
+                  "the columns to compare (default: every column both files have but frame and "
+                  "time)")
+      ->type_name("LHipAngles_X,...");
+  sub->add_option("--resample", o->resample,
+                  "put both on N evenly spaced times over their common range (cubic splines)")
+      ->type_name("N")
+      ->check(whole_number(2, 10000000));
+  CLI::Option* offset =
+      sub->add_option("--offset", o->offset_s, "seconds added to TEST's times (with --resample)")
+          ->type_name("SECONDS")
+          ->check(finite_number());
+  sub->add_option("--format", o->format, "Markdown (default), CSV or JSON")
+      ->type_name("md|csv|json")
+      ->check(one_of({"md", "csv", "json"}));
+  sub->add_option("--plot", o->plot,
+                  "write DIR/<column>_overlay.svg and DIR/<column>_bland_altman.svg (DIR is "
+                  "created if missing)")
+      ->type_name("DIR");
+  return {sub, [o, offset] {
+            if (offset->count() && o->resample == 0)
+              throw UsageError("--offset goes with --resample (rows pair one to one without it)");
+            return run_agree(*o);
+          }};
 }
 
 }  // namespace gaitkin::cli

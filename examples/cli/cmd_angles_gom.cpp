@@ -2,19 +2,20 @@
 // O'Connor 1999) or the unconstrained per-segment baseline (include/gaitkin/gom/), either of a
 // user's chain model (--model MODEL.json: the model's joint coordinates are written) or of the
 // Plug-in-Gait lower body calibrated from --static (Plug-in-Gait's output columns are written).
-// Compiled only when Ceres was found (gaitkin::gom).
+// Built only when Ceres was found, as the module gaitkin-gom.so that the gaitkin executable
+// loads for --method gom|segment (gom_module.cpp): the executable itself does not link Ceres.
+// The executable has parsed and checked the options and read (and pre-processed) TRIAL.
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "args.hpp"
+#include "angles_options.hpp"
 #include "commands.hpp"
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
@@ -24,17 +25,6 @@
 
 namespace gaitkin::cli {
 namespace {
-
-gom::JointType joint_option(const Args& a, const char* option, const char* fallback,
-                            std::initializer_list<const char*> allowed) {
-  const std::string v = a.get(option, fallback);
-  std::string list;
-  for (const char* name : allowed) {
-    if (v == name) return gom::joint_type_from_string(v);
-    list += (list.empty() ? "" : ", ") + std::string(name);
-  }
-  throw UsageError(std::string(option) + ": expected one of " + list + ", got '" + v + "'");
-}
 
 // A progress bar on stderr, drawn only when stderr is a terminal and the trial is long.
 struct ProgressBar {
@@ -50,47 +40,13 @@ struct ProgressBar {
   }
 };
 
-}  // namespace
-
-int run_angles_gom(const Args& a) {
-  if (a.positional.size() != 1) throw UsageError("expected one TRIAL");
-  const std::string method = a.get("--method");
-  const double threads = a.number("--threads", 1);
-  if (!(threads >= 1 && threads <= 256) || threads != std::floor(threads))
-    throw UsageError("--threads: expected a whole number from 1 to 256, got '" +
-                     a.get("--threads") + "'");
-  const std::string out_path = a.get("--out", "-");
-  const bool user_model = a.has("--model");
-  check_angles_out(out_path);
-  if (user_model && io::format_from_path(out_path) != io::TrialFormat::Csv)
-    throw UsageError("--out: expected a .csv file or '-' with --model, got '" + out_path + "'");
-  if (a.has("--poses") && (a.get("--poses") == "-" || a.get("--poses").size() < 4 ||
-                           a.get("--poses").substr(a.get("--poses").size() - 4) != ".csv"))
-    throw UsageError("--poses: expected a .csv file, got '" + a.get("--poses") + "'");
-  for (const char* f : {"--static-trial", "--summary"})
-    if (a.flag(f)) throw UsageError(std::string(f) + " goes with --method pig");
-  if (a.has("--walking")) throw UsageError("--walking goes with --kinect-skeleton");
-  if (user_model)
-    for (const char* o : {"--knee", "--ankle", "--static", "--subject", "--prefix"})
-      if (a.has(o))
-        throw UsageError(std::string(o) +
-                         " goes with the Plug-in-Gait model (without --model), not with --model");
-  if (user_model && a.flag("--no-heel"))
-    throw UsageError("--no-heel goes with the Plug-in-Gait model (without --model)");
-  if (method == "segment" && a.flag("--no-heel"))
-    throw UsageError(
-        "--method segment needs three points per segment: the foot's are HEE, TOE and the AJC, "
-        "so --no-heel goes with --method gom only");
-  if (!user_model && !a.has("--static"))
-    throw UsageError("--method " + method +
-                     " needs --model MODEL.json, or --static STATIC.c3d to calibrate the "
-                     "Plug-in-Gait lower body");
-
-  const std::string trial_path = a.positional[0];
-  const Trial trial = io::read_trial(trial_path);
+int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
+  const std::string& trial_path = a.trial;
+  const std::string& out_path = a.out;
+  const bool user_model = !a.model.empty();
   gom::BatchOptions opt;
-  opt.threads = static_cast<int>(threads);
-  opt.method = method == "segment" ? gom::Method::Segment : gom::Method::Analytic;
+  opt.threads = a.threads;
+  opt.method = a.method == "segment" ? gom::Method::Segment : gom::Method::Analytic;
   ProgressBar bar;
   bar.on = isatty(STDERR_FILENO) && trial.frame_count() >= 1000;
   opt.progress = bar;
@@ -100,18 +56,11 @@ int run_angles_gom(const Args& a) {
   std::vector<double> initial_q;
   if (!user_model) {
     gom::PigGomOptions po;
-    po.knee = joint_option(a, "--knee", "ball", {"ball", "universal", "hinge"});
-    po.ankle = joint_option(a, "--ankle", "universal", {"universal", "ball"});
-    po.heel = !a.flag("--no-heel");
-    po.subject_prefix = a.get("--prefix");
-    if (po.knee != gom::JointType::Ball && !a.has("--ankle"))
-      po.ankle = gom::JointType::Ball;  // the universal ankle needs a ball knee
-    if (po.knee != gom::JointType::Ball && po.ankle == gom::JointType::Universal)
-      throw UsageError(
-          "--ankle universal needs --knee ball (the universal ankle turns about the "
-          "tibia's axes, which a " +
-          to_string(po.knee) + " knee's shank does not keep)");
-    const AnglesSubject subject = angles_subject(a, trial, trial_path);
+    po.knee = gom::joint_type_from_string(a.knee);
+    po.ankle = gom::joint_type_from_string(a.ankle);  // the executable checked the pair
+    po.heel = !a.no_heel;
+    po.subject_prefix = a.prefix;
+    const AnglesSubject subject = angles_subject(a, trial);
     const PigModel pig_model(subject.measurements);
     report_defaults(pig_model);
     pig = gom::pig_gom_calibrate(pig_model, *subject.static_trial, po);
@@ -125,7 +74,7 @@ int run_angles_gom(const Args& a) {
     if (opt.method != gom::Method::Segment)
       initial_q = gom::pig_gom_initial_q(*pig, trial, po.subject_prefix);
   }
-  const gom::Model model = user_model ? io::read_model_json(a.get("--model")) : pig->model;
+  const gom::Model model = user_model ? io::read_model_json(a.model) : pig->model;
   // A model marker the trial lacks is missing in every frame: say so rather than solve quietly
   // without it (a static trial with LPSI/RPSI and a movement trial with SACR only, say).
   {
@@ -145,11 +94,11 @@ int run_angles_gom(const Args& a) {
   if (user_model) {
     io::write_csv(out_path, gom::coordinate_table(model, r, trial));
   } else {
-    const PigProgression prog = pig_progression(trial, pig_find_markers(trial, a.get("--prefix")));
+    const PigProgression prog = pig_progression(trial, pig_find_markers(trial, a.prefix));
     warn_no_progression(prog);
     write_angles(trial, gom::pig_gom_table(*pig, r, trial, prog.R_lab_progression), out_path);
   }
-  if (a.has("--poses")) io::write_csv(a.get("--poses"), gom::pose_table(model, r, trial));
+  if (!a.poses.empty()) io::write_csv(a.poses, gom::pose_table(model, r, trial));
   std::size_t too_few = 0, failed = 0;
   for (const gom::FrameSummary& s : r.frames) {
     too_few += s.status == gom::SolveStatus::TooFewMarkers;
@@ -166,7 +115,7 @@ int run_angles_gom(const Args& a) {
   if (failed)
     std::fprintf(stderr, "solve: %zu of %zu frames failed (non-finite cost): NaN\n", failed,
                  r.frame_count);
-  if (a.flag("--stats")) {
+  if (a.stats) {
     const double frames = static_cast<double>(r.frame_count);
     std::fprintf(
         stderr,
@@ -177,4 +126,29 @@ int run_angles_gom(const Args& a) {
   return 0;
 }
 
+}  // namespace
 }  // namespace gaitkin::cli
+
+// The module's two entry points (the only symbols it exports), looked up by gom_module.cpp.
+extern "C" __attribute__((visibility("default"))) const char* gaitkin_cli_gom_abi() {
+  static const std::string abi = gaitkin::cli::gom_module_abi();
+  return abi.c_str();
+}
+
+extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_run(
+    const gaitkin::cli::AnglesOptions* options, const gaitkin::Trial* trial,
+    const std::string* command_line, std::string* error) {
+  try {
+    gaitkin::cli::set_command_line(*command_line);
+    return gaitkin::cli::run_angles_gom(*options, *trial);
+  } catch (const gaitkin::cli::UsageError& e) {
+    *error = e.what();
+    return 2;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 1;
+  } catch (...) {
+    *error = "unknown error in the gom module";
+    return 1;
+  }
+}

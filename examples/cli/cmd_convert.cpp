@@ -5,31 +5,24 @@
 #include <filesystem>
 #include <system_error>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "gaitkin/io/trial_io.hpp"
 
 namespace gaitkin::cli {
 
-int run_convert(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"--help"}, {});
-  if (a.flag("--help")) {
-    std::printf(
-        "usage: gaitkin convert IN OUT\n\n"
-        "Converts a trial: IN is .c3d, .trc or .csv (gaitkin's layout or a Vicon Nexus export),\n"
-        "OUT is .c3d, .trc, .csv or .mot ('-' writes CSV to standard output). Markers and model\n"
-        "outputs (angles, bone points) are all converted; C3D to C3D keeps every parameter group.\n"
-        "OUT is written to a temporary file and renamed, so a failure leaves no half-written "
-        "file.\n");
-    return 0;
-  }
-  if (a.positional.size() != 2) throw UsageError("expected IN and OUT");
-  const std::string& in = a.positional[0];
-  const std::string& out = a.positional[1];
+namespace {
+
+struct ConvertOptions {
+  std::string in, out;
+};
+
+int run_convert(const ConvertOptions& o) {
+  const std::string& in = o.in;
+  const std::string& out = o.out;
   std::error_code ec;
   if (in == out || (out != "-" && std::filesystem::equivalent(in, out, ec)))
     throw UsageError("IN and OUT are the same file; gaitkin never overwrites its input");
-  io::format_from_path(out);  // an unknown output extension fails before any reading
   const Trial trial = io::read_trial(in);
   io::write_trial(trial, out, command_line());
   // TRC holds markers only, MOT joint angles only: say what was left out.
@@ -49,6 +42,27 @@ int run_convert(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "convert: %zu points x %zu frames written to %s\n", written,
                  trial.frame_count(), out.c_str());
   return 0;
+}
+
+}  // namespace
+
+Command add_convert(CLI::App& app) {
+  auto o = std::make_shared<ConvertOptions>();
+  CLI::App* sub = add_command(
+      app, "convert", "convert a trial between C3D, TRC, CSV (and write MOT)",
+      "gaitkin convert IN OUT",
+      "Converts a trial: IN is .c3d, .trc or .csv (gaitkin's layout or a Vicon Nexus export),\n"
+      "OUT is .c3d, .trc, .csv or .mot ('-' writes CSV to standard output). Markers and model\n"
+      "outputs (angles, bone points) are all converted; C3D to C3D keeps every parameter group.\n"
+      "OUT is written to a temporary file and renamed, so a failure leaves no half-written "
+      "file.\n");
+  add_input(sub, "IN", o->in, "the trial to read: .c3d, .trc or .csv");
+  sub->add_option("OUT", o->out,
+                  "the file to write: .c3d, .trc, .csv, .mot, or '-' (CSV on stdout)")
+      ->required()
+      ->type_name("FILE")
+      ->check(output_path({"c3d", "trc", "csv", "mot"}, true));
+  return {sub, [o] { return run_convert(*o); }};
 }
 
 }  // namespace gaitkin::cli

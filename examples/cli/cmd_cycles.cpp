@@ -8,12 +8,12 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
-#include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/svg.hpp"
 #include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/signal/cycles.hpp"
 
 namespace gaitkin::cli {
 namespace {
@@ -54,37 +54,17 @@ struct SideCurves {
   std::vector<CurveStats> stats;                         // [column]
 };
 
-}  // namespace
+struct CyclesOptions {
+  std::string angles, trial, out, plot, summary;
+  long points = 101;
+};
 
-int run_cycles(const std::vector<std::string>& argv) {
-  const Args a =
-      parse_args(argv, {"--help"}, {"--trial", "--points", "--out", "--plot", "--summary"});
-  if (a.flag("--help")) {
-    std::printf(
-        "usage: gaitkin cycles ANGLES.csv --trial TRIAL.c3d [--points 101] --out cycles.csv\n"
-        "                      [--plot cycles.svg] [--summary summary.json]\n\n"
-        "Cuts the angle columns (names holding 'Angle' if any, else all) of ANGLES.csv (gaitkin's "
-        "CSV layout with a frame column, e.g.\n"
-        "from gaitkin convert, or a Vicon Nexus export) into the gait cycles of TRIAL (its\n"
-        "stored events, or detected ones when it stores none) and normalises each cycle onto\n"
-        "--points evenly spaced points (101: 1 %% steps; 51: 2 %%). Columns starting with L\n"
-        "are cut by left cycles, R by right cycles, others by both. cycles.csv is long:\n"
-        "side,cycle,percent then the angle columns, cycles numbered from 1, then rows whose\n"
-        "cycle is 'mean' and 'sd'. --plot draws one panel per angle (mean and +/-1 SD band;\n"
-        "left red, right green as Vicon does); --summary writes the spatiotemporal parameters\n"
-        "per side and cycle and their means as JSON.\n");
-    return 0;
-  }
-  if (a.positional.size() != 1) throw UsageError("expected one ANGLES.csv");
-  if (!a.has("--trial")) throw UsageError("--trial TRIAL is required");
-  if (!a.has("--out")) throw UsageError("--out cycles.csv is required");
-  const double pv = a.number("--points", 101);
-  if (pv != std::floor(pv) || pv < 2 || pv > 100000)
-    throw UsageError("--points: expected a whole number >= 2, got '" + a.get("--points") + "'");
-  const auto points = static_cast<std::size_t>(pv);
-  const std::string angles_path = a.positional[0], trial_path = a.get("--trial");
-  const std::string out = a.get("--out");
-  for (const std::string& o : {out, a.get("--plot"), a.get("--summary")})
+int run_cycles(const CyclesOptions& a) {
+  const auto points = static_cast<std::size_t>(a.points);
+  const std::string& angles_path = a.angles;
+  const std::string& trial_path = a.trial;
+  const std::string& out = a.out;
+  for (const std::string& o : {out, a.plot, a.summary})
     if (!o.empty() && (o == angles_path || o == trial_path))
       throw UsageError("an output is one of the inputs; gaitkin never overwrites its input");
 
@@ -175,7 +155,7 @@ int run_cycles(const std::vector<std::string>& argv) {
     }
   });
 
-  if (a.has("--plot")) {
+  if (!a.plot.empty()) {
     io::SvgFigure fig;
     fig.title = "Gait cycles: " + io::detail::file_name_of(angles_path) + " (" +
                 std::to_string(cycles[0].size()) + " left, " + std::to_string(cycles[1].size()) +
@@ -216,10 +196,10 @@ int run_cycles(const std::vector<std::string>& argv) {
       }
       fig.panels.push_back(p);
     }
-    io::write_svg(a.get("--plot"), fig);
+    io::write_svg(a.plot, fig);
   }
 
-  if (a.has("--summary")) {
+  if (!a.summary.empty()) {
     const Spatiotemporal st = spatiotemporal(trial, events);
     auto params = [](const SpatiotemporalCycle& c) {
       nlohmann::ordered_json j;
@@ -262,12 +242,51 @@ int run_cycles(const std::vector<std::string>& argv) {
       j[s == 0 ? "left" : "right"] = sj;
     }
     const std::string text = j.dump(2) + "\n";
-    io::detail::write_output(a.get("--summary"), [&](std::ostream& os) { os << text; });
+    io::detail::write_output(a.summary, [&](std::ostream& os) { os << text; });
   }
   std::fprintf(
       stderr, "cycles: %zu left and %zu right cycles (%s events), %zu columns, %zu points\n",
       cycles[0].size(), cycles[1].size(), detected ? "detected" : "stored", columns.size(), points);
   return 0;
+}
+
+}  // namespace
+
+Command add_cycles(CLI::App& app) {
+  auto o = std::make_shared<CyclesOptions>();
+  CLI::App* sub = add_command(
+      app, "cycles",
+      "cut angles into gait cycles: normalised curves, mean/SD, plot, spatiotemporal",
+      "gaitkin cycles ANGLES.csv --trial TRIAL.c3d [--points 101] -o|--out cycles.csv\n"
+      "                      [--plot cycles.svg] [--summary summary.json]",
+      "Cuts the angle columns (names holding 'Angle' if any, else all) of ANGLES.csv (gaitkin's\n"
+      "CSV layout with a frame column, e.g. from gaitkin convert, or a Vicon Nexus export) into\n"
+      "the gait cycles of TRIAL (its stored events, or detected ones when it stores none) and\n"
+      "normalises each cycle onto --points evenly spaced points. Columns starting with L are\n"
+      "cut by left cycles, R by right cycles, others by both.\n");
+  add_input(sub, "ANGLES.csv", o->angles, "the angles: a CSV with a frame column");
+  sub->add_option("--trial", o->trial, "the trial whose events cut the cycles")
+      ->required()
+      ->type_name("TRIAL.c3d")
+      ->check(existing_file());
+  sub->add_option("--points", o->points, "points per cycle (default 101: 1 % steps; 51: 2 %)")
+      ->type_name("N")
+      ->check(whole_number(2, 100000));
+  add_out(sub, o->out, "cycles.csv",
+          "long CSV: side,cycle,percent then the angle columns, cycles numbered from 1, then\n"
+          "rows whose cycle is 'mean' and 'sd'",
+          {}, true)
+      ->required();
+  sub->add_option("--plot", o->plot,
+                  "an SVG, one panel per angle (mean and +/-1 SD band; left red, right green as\n"
+                  "Vicon does)")
+      ->type_name("cycles.svg")
+      ->check(output_path({}, false));
+  sub->add_option("--summary", o->summary,
+                  "the spatiotemporal parameters per side and cycle and their means, as JSON")
+      ->type_name("summary.json")
+      ->check(output_path({}, true));
+  return {sub, [o] { return run_cycles(*o); }};
 }
 
 }  // namespace gaitkin::cli

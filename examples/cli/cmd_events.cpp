@@ -7,10 +7,10 @@
 #include <ostream>
 #include <system_error>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
-#include "gaitkin/signal/events.hpp"
 #include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/signal/events.hpp"
 
 namespace gaitkin::cli {
 
@@ -26,39 +26,30 @@ std::string short_decimal(double v, int decimals) {
   return s == "-0" ? "0" : s;
 }
 
-int run_events(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"--help", "--detect"}, {"--out"});
-  if (a.flag("--help")) {
-    std::printf(
-        "usage: gaitkin events TRIAL [--detect] [--out events.csv|trial.c3d]\n\n"
-        "The foot strikes and foot offs of a trial as CSV 'side,label,frame,time' (side Left or\n"
-        "Right, label 'Foot Strike' or 'Foot Off'; frame = time x rate + 1, possibly\n"
-        "fractional; time in seconds with frame 1 at 0 s, as C3D stores events), on standard\n"
-        "output or in --out. Events come from the trial's EVENT group; with --detect, or when\n"
-        "it stores none, they are detected from the markers (Zeni et al. 2008: heel, or ankle\n"
-        "without heel markers, and toe against the sacrum along the walking direction). With a\n"
-        ".c3d --out, a copy of the trial is written with these events in its EVENT group.\n");
-    return 0;
-  }
-  if (a.positional.size() != 1) throw UsageError("expected one TRIAL");
-  const std::string& in = a.positional[0];
-  const std::string out = a.get("--out", "-");
+namespace {
+
+struct EventsOptions {
+  std::string in, out = "-";
+  bool detect = false;
+};
+
+int run_events(const EventsOptions& o) {
+  const std::string& in = o.in;
+  const std::string& out = o.out;
   std::error_code ec;
   if (out != "-" && (in == out || std::filesystem::equivalent(in, out, ec)))
     throw UsageError("TRIAL and --out are the same file; gaitkin never overwrites its input");
   const io::TrialFormat format = io::format_from_path(out);
-  if (format != io::TrialFormat::Csv && format != io::TrialFormat::C3d)
-    throw UsageError("--out: expected a .csv or .c3d file, got '" + out + "'");
   Trial trial = io::read_trial(in);
   std::vector<GaitEvent> events;
-  if (!a.flag("--detect")) events = gait_events_from_trial(trial);
+  if (!o.detect) events = gait_events_from_trial(trial);
   if (events.empty()) {
     const EventDetection d = detect_gait_events(trial);
     events = d.events;
     std::fprintf(stderr,
                  "events: %s %zu events from the markers (sacrum %s, left %s/%s, right %s/%s, "
                  "progression %.3f %.3f from the %s)\n",
-                 a.flag("--detect") ? "detected" : "no events stored; detected", events.size(),
+                 o.detect ? "detected" : "no events stored; detected", events.size(),
                  d.info.sacrum.c_str(), d.info.left_strike_marker.c_str(),
                  d.info.left_off_marker.c_str(), d.info.right_strike_marker.c_str(),
                  d.info.right_off_marker.c_str(), d.info.progression.x(), d.info.progression.y(),
@@ -91,6 +82,28 @@ int run_events(const std::vector<std::string>& argv) {
     }
   });
   return 0;
+}
+
+}  // namespace
+
+Command add_events(CLI::App& app) {
+  auto o = std::make_shared<EventsOptions>();
+  CLI::App* sub = add_command(
+      app, "events", "gait events of a trial: stored in its EVENT group or detected (Zeni 2008)",
+      "gaitkin events TRIAL [--detect] [-o|--out events.csv|trial.c3d]",
+      "The foot strikes and foot offs of a trial as CSV 'side,label,frame,time' (side Left or\n"
+      "Right, label 'Foot Strike' or 'Foot Off'; frame = time x rate + 1, possibly\n"
+      "fractional; time in seconds with frame 1 at 0 s, as C3D stores events), on standard\n"
+      "output or in --out. Events come from the trial's EVENT group; with --detect, or when\n"
+      "it stores none, they are detected from the markers (Zeni et al. 2008: heel, or ankle\n"
+      "without heel markers, and toe against the sacrum along the walking direction).\n");
+  add_input(sub, "TRIAL", o->in, "the trial: .c3d, .trc or .csv");
+  sub->add_flag("--detect", o->detect, "detect the events from the markers, ignoring stored ones");
+  add_out(sub, o->out, "events.csv|trial.c3d|-",
+          "the events as CSV (default '-': standard output), or a .c3d copy of the trial\n"
+          "with these events in its EVENT group (other, non-gait events are kept)",
+          {"csv", "c3d"}, true);
+  return {sub, [o] { return run_events(*o); }};
 }
 
 }  // namespace gaitkin::cli

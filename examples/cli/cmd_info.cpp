@@ -5,7 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "gaitkin/io/trial_io.hpp"
 #include "gaitkin/subject.hpp"
@@ -42,20 +42,13 @@ std::size_t gap_frames(const Trial& t, std::size_t p) {
   return n;
 }
 
-}  // namespace
+struct InfoOptions {
+  std::string path;
+  bool json = false;
+};
 
-int run_info(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"--help", "--json"}, {});
-  if (a.flag("--help")) {
-    std::printf(
-        "usage: gaitkin info FILE [--json]\n\n"
-        "Prints what a trial file (.c3d, .trc, .csv) holds: rate, frames, markers with the\n"
-        "number of frames each is missing in, model outputs, gait events and the subject\n"
-        "measurements stored in a C3D's PROCESSING group. --json prints the same as JSON.\n");
-    return 0;
-  }
-  if (a.positional.size() != 1) throw UsageError("expected one FILE");
-  const std::string& path = a.positional[0];
+int run_info(const InfoOptions& o) {
+  const std::string& path = o.path;
   const Trial t = io::read_trial(path);
   const SubjectMeasurements subject = subject_from_parameters(t.parameters);
   const std::size_t frames = t.frame_count();
@@ -96,7 +89,7 @@ int run_info(const std::vector<std::string>& argv) {
   j["analog_channels"] = t.analog.labels.size();
   j["analog_rate_hz"] = t.analog.rate;
 
-  if (a.flag("--json")) {
+  if (o.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
@@ -122,6 +115,21 @@ int run_info(const std::vector<std::string>& argv) {
   for (const auto& [name, value] : subject.all())
     std::printf("    %-28s %g\n", name.c_str(), value);
   return 0;
+}
+
+}  // namespace
+
+Command add_info(CLI::App& app) {
+  auto o = std::make_shared<InfoOptions>();
+  CLI::App* sub = add_command(
+      app, "info", "what a trial file holds: rate, frames, markers, gaps, events, subject",
+      "gaitkin info FILE [--json]",
+      "Prints what a trial file (.c3d, .trc, .csv) holds: rate, frames, markers with the\n"
+      "number of frames each is missing in, model outputs, gait events and the subject\n"
+      "measurements stored in a C3D's PROCESSING group.\n");
+  add_input(sub, "FILE", o->path, "the trial: .c3d, .trc or .csv");
+  sub->add_flag("--json", o->json, "print the same as one JSON object");
+  return {sub, [o] { return run_info(*o); }};
 }
 
 }  // namespace gaitkin::cli

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
 #include "gaitkin/io/camera_json.hpp"
 #include "gaitkin/io/kinect_recording.hpp"
@@ -12,47 +12,24 @@
 
 namespace gaitkin::cli {
 
-int run_kinect(const std::vector<std::string>& argv) {
-  const Args a = parse_args(argv, {"--help"},
-                            {"--out", "--markers", "--intrinsics", "--frame", "--method",
-                             "--undistortion", "--sacrum", "--walking"});
-  if (a.flag("--help")) {
-    std::printf(
-        "usage: gaitkin kinect RECORDING --out markers.csv|.trc|.c3d [options]\n\n"
-        "Tracks the markers of a Kinect v2 recording folder (ir_NNNNNN.pgm, depth_NNNNNN.pgm,\n"
-        "frames.csv, skeleton.csv; docs/kinect.md) and writes one trajectory per landmark in mm,\n"
-        "NaN (an empty cell) wherever it was not seen. A per-landmark report goes to stderr.\n\n"
-        "  --markers human|thesis-human|humanoid|DOMAINS.csv   search domains (default human:\n"
-        "        gaitkin's domains with prediction; thesis-human and humanoid are the thesis's)\n"
-        "  --intrinsics kinect-v2|camera.json   camera (default kinect-v2, thesis Table 3.1)\n"
-        "  --frame camera|gait     output axes (default camera: X right, Y down, Z forward;\n"
-        "        gait: x along the walking path, y left, z up)\n"
-        "  --method gaitkin|thesis tracking method (default gaitkin; thesis: 3x3 opening, pixel\n"
-        "        domains, nearest previous position, no prediction)\n"
-        "  --undistortion exact|eq32   back-projection (default exact; eq32: the thesis's\n"
-        "        one-step Eq. 3.2)\n"
-        "  --sacrum behind-above|thesis   SACR from SpineBase (human sets; default behind-above)\n"
-        "  --walking toward|away   walking direction relative to the camera (default toward)\n");
-    return 0;
-  }
-  if (a.positional.size() != 1) throw UsageError("expected one RECORDING folder");
-  if (!a.has("--out")) throw UsageError("expected --out markers.csv|.trc|.c3d");
-  const std::string folder = a.positional[0], out = a.get("--out");
-  // An unknown extension fails before any work; .mot holds angles, not markers.
-  if (io::format_from_path(out) == io::TrialFormat::Mot)
-    throw UsageError("--out: expected a .csv, .trc or .c3d file, got a .mot file name");
+namespace {
 
-  const std::string intr = a.get("--intrinsics", "kinect-v2");
+struct KinectOptions {
+  std::string folder, out, markers, intrinsics = "kinect-v2", frame = "camera", method = "gaitkin",
+                                    undistortion = "exact", sacrum = "behind-above",
+                                    walking = "toward";
+};
+
+int run_kinect(const KinectOptions& a) {
+  const std::string& folder = a.folder;
+  const std::string& out = a.out;
+  const std::string& intr = a.intrinsics;
   const Camera camera(intr == "kinect-v2" ? kinect_v2_ir_intrinsics() : io::read_camera_json(intr));
 
-  const std::string method = a.get("--method", "gaitkin");
   io::RecordingOptions opt;
-  if (method == "thesis")
-    opt.tracker = TrackerOptions::thesis();
-  else if (method != "gaitkin")
-    throw UsageError("--method: expected gaitkin or thesis, got '" + method + "'");
-
-  const std::string markers = a.get("--markers", method == "thesis" ? "thesis-human" : "human");
+  if (a.method == "thesis") opt.tracker = TrackerOptions::thesis();
+  const std::string markers =
+      a.markers.empty() ? (a.method == "thesis" ? "thesis-human" : "human") : a.markers;
   MarkerSet set;
   if (markers == "human")
     set = gaitkin_human_marker_set();
@@ -62,26 +39,11 @@ int run_kinect(const std::vector<std::string>& argv) {
     set = thesis_humanoid_marker_set();
   else
     set = io::read_domains_csv(markers);
-
-  const std::string und = a.get("--undistortion", "exact");
-  if (und == "eq32")
-    opt.tracker.undistortion = Undistortion::ThesisEq32;
-  else if (und != "exact")
-    throw UsageError("--undistortion: expected exact or eq32, got '" + und + "'");
-  const std::string frame = a.get("--frame", "camera");
-  if (frame != "camera" && frame != "gait")
-    throw UsageError("--frame: expected camera or gait, got '" + frame + "'");
+  if (a.undistortion == "eq32") opt.tracker.undistortion = Undistortion::ThesisEq32;
+  const std::string& frame = a.frame;
   opt.gait_frame = frame == "gait";
-  const std::string sacrum = a.get("--sacrum", "behind-above");
-  if (sacrum == "thesis")
-    opt.sacrum = SacrumEstimate::ThesisLiteral;
-  else if (sacrum != "behind-above")
-    throw UsageError("--sacrum: expected behind-above or thesis, got '" + sacrum + "'");
-  const std::string walking = a.get("--walking", "toward");
-  if (walking == "away")
-    opt.walking = WalkingDirection::AwayFromCamera;
-  else if (walking != "toward")
-    throw UsageError("--walking: expected toward or away, got '" + walking + "'");
+  if (a.sacrum == "thesis") opt.sacrum = SacrumEstimate::ThesisLiteral;
+  if (a.walking == "away") opt.walking = WalkingDirection::AwayFromCamera;
 
   std::vector<io::LandmarkReport> report;
   const Trial trial = io::track_recording(folder, camera, set, opt, &report);
@@ -96,6 +58,69 @@ int run_kinect(const std::vector<std::string>& argv) {
     std::fprintf(stderr, "kinect: %zu landmarks x %zu frames written to %s\n", trial.point_count(),
                  n, out.c_str());
   return 0;
+}
+
+// A name from `names`, or an existing file.
+CLI::Validator name_or_file(std::vector<std::string> names) {
+  CLI::Validator file = existing_file();
+  return CLI::Validator(
+      [names, file](std::string& v) {
+        for (const std::string& n : names)
+          if (v == n) return std::string();
+        std::string copy = v;
+        if (file(copy).empty()) return std::string();
+        std::string list;
+        for (const std::string& n : names) list += n + ", ";
+        return "expected " + list + "or an existing file, got '" + v + "'";
+      },
+      "");
+}
+
+}  // namespace
+
+Command add_kinect(CLI::App& app) {
+  auto o = std::make_shared<KinectOptions>();
+  CLI::App* sub = add_command(
+      app, "kinect", "track IR markers in a Kinect v2 recording: landmark trajectories",
+      "gaitkin kinect RECORDING -o|--out markers.csv|.trc|.c3d [options]",
+      "Tracks the markers of a Kinect v2 recording folder (ir_NNNNNN.pgm, depth_NNNNNN.pgm,\n"
+      "frames.csv, skeleton.csv; docs/kinect.md) and writes one trajectory per landmark in mm,\n"
+      "NaN (an empty cell) wherever it was not seen. A per-landmark report goes to stderr.\n");
+  sub->add_option("RECORDING", o->folder, "the recording folder")
+      ->required()
+      ->type_name("FOLDER")
+      ->check(existing_folder());
+  add_out(sub, o->out, "markers.csv|.trc|.c3d", "the landmark trajectories ('-': CSV on stdout)",
+          {"csv", "trc", "c3d"}, true)
+      ->required();
+  sub->add_option("--markers", o->markers,
+                  "search domains (default human: gaitkin's domains with prediction;\n"
+                  "thesis-human and humanoid are the thesis's; default with --method thesis:\n"
+                  "thesis-human)")
+      ->type_name("human|thesis-human|humanoid|DOMAINS.csv")
+      ->check(name_or_file({"human", "thesis-human", "humanoid"}));
+  sub->add_option("--intrinsics", o->intrinsics, "camera (default kinect-v2, thesis Table 3.1)")
+      ->type_name("kinect-v2|camera.json")
+      ->check(name_or_file({"kinect-v2"}));
+  sub->add_option("--frame", o->frame,
+                  "output axes (default camera: X right, Y down, Z forward; gait: x along the\n"
+                  "walking path, y left, z up)")
+      ->type_name("camera|gait")
+      ->check(one_of({"camera", "gait"}));
+  sub->add_option("--method", o->method,
+                  "tracking method (default gaitkin; thesis: 3x3 opening, pixel domains, nearest\n"
+                  "previous position, no prediction)")
+      ->type_name("gaitkin|thesis")
+      ->check(one_of({"gaitkin", "thesis"}));
+  sub->add_option("--undistortion", o->undistortion,
+                  "back-projection (default exact; eq32: the thesis's one-step Eq. 3.2)")
+      ->type_name("exact|eq32")
+      ->check(one_of({"exact", "eq32"}));
+  sub->add_option("--sacrum", o->sacrum, "SACR from SpineBase (human sets; default behind-above)")
+      ->type_name("behind-above|thesis")
+      ->check(one_of({"behind-above", "thesis"}));
+  add_walking(sub, o->walking, "walking direction relative to the camera (default toward)");
+  return {sub, [o] { return run_kinect(*o); }};
 }
 
 }  // namespace gaitkin::cli

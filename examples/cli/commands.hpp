@@ -1,50 +1,63 @@
-// The subcommands of the gaitkin command, one file each (cmd_<name>.cpp).
+// The subcommands of the gaitkin command, one file each (cmd_<name>.cpp), and the code that
+// the executable and the gom module (cmd_angles_gom.cpp) share (common.cpp).
 #pragma once
 
 #include <optional>
 #include <string>
-#include <vector>
 
+#include "angles_options.hpp"
 #include "gaitkin/pig/lower_body.hpp"
 #include "gaitkin/subject.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
+#include "usage_error.hpp"
+
+namespace CLI {
+class App;
+}
 
 namespace gaitkin::cli {
 
-struct Args;
+struct Command;
 
-/// `gaitkin convert IN OUT`.
-int run_convert(const std::vector<std::string>& args);
-/// `gaitkin info FILE [--json]`.
-int run_info(const std::vector<std::string>& args);
-/// `gaitkin kinect RECORDING --out FILE [--markers ...] [--intrinsics ...] [--frame ...]`.
-int run_kinect(const std::vector<std::string>& args);
-/// `gaitkin agree REFERENCE TEST [...]`.
-int run_agree(const std::vector<std::string>& args);
-/// `gaitkin angles TRIAL [...]`.
-int run_angles(const std::vector<std::string>& args);
-/// `gaitkin filter IN OUT --cutoff HZ [...]`.
-int run_filter(const std::vector<std::string>& args);
-/// `gaitkin events TRIAL [--detect] [--out FILE]`.
-int run_events(const std::vector<std::string>& args);
-/// `gaitkin cycles ANGLES.csv --trial TRIAL [...]`.
-int run_cycles(const std::vector<std::string>& args);
+/// Each adds its subcommand with its options to `app` and returns what runs it.
+Command add_agree(CLI::App& app);
+Command add_angles(CLI::App& app);
+Command add_convert(CLI::App& app);
+Command add_cycles(CLI::App& app);
+Command add_events(CLI::App& app);
+Command add_filter(CLI::App& app);
+Command add_info(CLI::App& app);
+Command add_kinect(CLI::App& app);
+
 /// `v` with `decimals` decimals, trailing zeros dropped ("377", "29.5"); in cmd_events.cpp.
 std::string short_decimal(double v, int decimals);
 
-/// `gaitkin angles TRIAL --method gom|segment ...` (built only with Ceres).
-int run_angles_gom(const Args& args);
+/// The marker pre-processing of `filter` and `angles` (cmd_filter.cpp): spline gap filling
+/// (fill_gaps > 0) then zero-phase Butterworth filtering (cutoff_hz > 0) of the markers, or of
+/// every point with `all_points`; one line per step on stderr, starting with `who`.
+struct MarkerSteps {
+  long fill_gaps = 0;
+  double cutoff_hz = 0;
+  int order = 2;
+  bool high_pass = false;
+  bool all_points = false;
+};
+void process_markers(Trial& trial, const MarkerSteps& steps, const char* who);
 
-/// The subject of `gaitkin angles` (cmd_angles.cpp): --subject, else TRIAL's PROCESSING group;
-/// with --static, the static calibration run, reported on stderr and applied.
+/// `gaitkin angles TRIAL --method gom|segment`: loads the gom module and runs it on the
+/// (pre-processed) trial (gom_module.cpp).
+int run_angles_gom_module(const AnglesOptions& o, const Trial& trial);
+
+// ---- common.cpp: compiled into the executable and into the gom module ----------------------
+
+/// The subject of `gaitkin angles`: --subject, else TRIAL's PROCESSING group; with --static,
+/// the static calibration run, reported on stderr and applied.
 struct AnglesSubject {
   SubjectMeasurements measurements;
   std::optional<Trial> static_trial;  ///< the --static trial, when given
 };
-AnglesSubject angles_subject(const Args& a, const Trial& trial, const std::string& trial_path);
-/// Throws UsageError unless `out_path` is '-', a .csv or a .c3d name (before any work is done).
-void check_angles_out(const std::string& out_path);
+AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial);
 /// Names on stderr the measurements that took Plug-in-Gait's defaults.
 void report_defaults(const PigModel& model);
 /// Warns on stderr when the trial has no progression frame.
@@ -55,7 +68,7 @@ void write_angles(const Trial& trial, const Table& t, const std::string& out_pat
 
 /// The command line as one string, for the GAITKIN group of files gaitkin writes.
 std::string command_line();
-/// Set by main(): argc and argv as given.
-void set_command_line(int argc, char** argv);
+/// Set by main() (and by the gom module from what the executable hands it).
+void set_command_line(const std::string& line);
 
 }  // namespace gaitkin::cli

@@ -1,93 +1,102 @@
-// The gaitkin command: `gaitkin <subcommand> [args]`. Each subcommand lives in its own file
-// and is listed in kSubcommands below. Errors print one line on stderr and exit non-zero.
+// The gaitkin command: `gaitkin <subcommand> [args]`, parsed by CLI11. Each subcommand lives in
+// its own file (cmd_<name>.cpp) and adds itself with its options (the shared ones come from
+// cli.hpp). Errors print one line on stderr: exit 2 for a usage error (whatever CLI11's own
+// exit code), 1 for anything else; --help and --version print on stdout and exit 0.
 #include <cstdio>
-#include <cstring>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <vector>
 
-#include "args.hpp"
+#include "cli.hpp"
 #include "commands.hpp"
-#include "gaitkin/error.hpp"
 #include "gaitkin/version.hpp"
 
-namespace gaitkin::cli {
-
-namespace {
-std::string g_command_line;
-}  // namespace
-
-void set_command_line(int argc, char** argv) {
-  g_command_line.clear();
-  for (int i = 0; i < argc; ++i) {
-    if (i) g_command_line += ' ';
-    g_command_line += argv[i];
-  }
-}
-std::string command_line() { return g_command_line; }
-
 namespace {
 
-struct Subcommand {
-  const char* name;
-  const char* summary;
-  int (*run)(const std::vector<std::string>& args);
-};
+using gaitkin::cli::Command;
 
-int run_version(const std::vector<std::string>&) {
-  std::printf("gaitkin %s\n", version_string());
-  return 0;
+// "gaitkin angles" for the subcommand CLI11 was in, else "gaitkin".
+std::string where(const CLI::App& app) {
+  const auto subs = app.get_subcommands();
+  return subs.empty() ? std::string("gaitkin") : "gaitkin " + subs.front()->get_name();
 }
 
-const Subcommand kSubcommands[] = {
-    {"agree", "agreement statistics of two systems' angles (r, CCC, ICC, RMSE, Bland-Altman)",
-     run_agree},
-    {"angles", "lower-body Plug-in-Gait angles and joint centres of a trial, as CSV", run_angles},
-    {"convert", "convert a trial between C3D, TRC, CSV (and write MOT)", run_convert},
-    {"cycles", "cut angles into gait cycles: normalised curves, mean/SD, plot, spatiotemporal",
-     run_cycles},
-    {"events", "gait events of a trial: stored in its EVENT group or detected (Zeni 2008)",
-     run_events},
-    {"filter", "zero-phase Butterworth filtering of markers, with optional gap filling",
-     run_filter},
-    {"info", "what a trial file holds: rate, frames, markers, gaps, events, subject", run_info},
-    {"kinect", "track IR markers in a Kinect v2 recording: landmark trajectories", run_kinect},
-    {"version", "print gaitkin's version", run_version},
-};
+Command add_version(CLI::App& app) {
+  CLI::App* sub =
+      gaitkin::cli::add_command(app, "version", "print gaitkin's version", "gaitkin version",
+                                "Prints gaitkin's version, as gaitkin --version.\n");
+  return {sub, [] {
+            std::printf("gaitkin %s\n", gaitkin::version_string());
+            return 0;
+          }};
+}
 
-void print_help() {
-  std::printf(
-      "gaitkin %s: lower-body gait kinematics from marker trajectories\n\n"
-      "usage: gaitkin <command> [arguments]   (gaitkin <command> --help for details)\n\n"
-      "commands:\n",
-      version_string());
-  for (const Subcommand& s : kSubcommands) std::printf("  %-10s %s\n", s.name, s.summary);
+int usage_error(const CLI::App& app, const std::string& what, bool top_level = false) {
+  const std::string w = top_level ? std::string("gaitkin") : where(app);
+  std::fprintf(stderr, "%s: %s (see %s --help)\n", w.c_str(), what.c_str(), w.c_str());
+  return 2;
 }
 
 }  // namespace
-}  // namespace gaitkin::cli
 
 int main(int argc, char** argv) {
   using namespace gaitkin::cli;
-  set_command_line(argc, argv);
-  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0) {
-    print_help();
-    return argc < 2 ? 2 : 0;
+  std::string line;
+  for (int i = 0; i < argc; ++i) line += (i ? " " : "") + std::string(argv[i]);
+  set_command_line(line);
+
+  CLI::App app;
+  setup_main_app(app);
+  // Only the subcommand named by argv[1] is defined (every one when argv[1] names none: for
+  // gaitkin --help, a misplaced option or an unknown command): defining all of them costs more
+  // than the rest of a short subcommand's start-up (docs/performance.md).
+  using Add = Command (*)(CLI::App&);
+  static const std::pair<const char*, Add> kCommands[] = {
+      {"agree", add_agree},   {"angles", add_angles}, {"convert", add_convert},
+      {"cycles", add_cycles}, {"events", add_events}, {"filter", add_filter},
+      {"info", add_info},     {"kinect", add_kinect}, {"version", add_version}};
+  const std::string first = argc > 1 ? argv[1] : "";
+  bool named = false;
+  for (const auto& [name, add] : kCommands) named = named || first == name;
+  std::vector<Command> commands;
+  for (const auto& [name, add] : kCommands)
+    if (!named || first == name) commands.push_back(add(app));
+  if (argc < 2) {
+    std::cout << app.help();
+    return 2;
   }
-  const std::string name = argv[1];
-  const std::vector<std::string> args(argv + 2, argv + argc);
-  for (const Subcommand& s : kSubcommands) {
-    if (name != s.name) continue;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    if (app.get_subcommands().empty() && argv[1][0] != '-')
+      return usage_error(app, std::string("unknown command '") + argv[1] + "'");
+    if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+      // CLI11 lists them last to first, and names the app they were left over in.
+      const CLI::App* in = e.get_name() == app.get_name() ? &app : app.get_subcommands().front();
+      std::string extras;
+      for (const std::string& s : in->remaining()) extras += (extras.empty() ? "" : " ") + s;
+      return usage_error(app,
+                         "unknown or misplaced argument(s) '" + extras + "'" +
+                             (in == &app ? " before the command" : ""),
+                         in == &app);
+    }
+    return usage_error(app, e.what());
+  } catch (const UsageError& e) {
+    return usage_error(app, e.what());
+  }
+  for (const Command& c : commands) {
+    if (!app.got_subcommand(c.app)) continue;
+    const std::string name = "gaitkin " + c.app->get_name();
     try {
-      return s.run(args);
+      return c.run();
     } catch (const UsageError& e) {
-      std::fprintf(stderr, "gaitkin %s: %s (see gaitkin %s --help)\n", s.name, e.what(), s.name);
-      return 2;
+      return usage_error(app, e.what());
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "gaitkin %s: %s\n", s.name, e.what());
+      std::fprintf(stderr, "%s: %s\n", name.c_str(), e.what());
       return 1;
     }
   }
-  std::fprintf(stderr, "gaitkin: unknown command '%s' (see gaitkin --help)\n", name.c_str());
-  return 2;
+  return usage_error(app, "expected a command");
 }

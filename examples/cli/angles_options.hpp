@@ -1,0 +1,55 @@
+// The settings of `gaitkin angles`, as plain data: filled by the CLI11 definitions of
+// cmd_angles.cpp and handed to the gom module (cmd_angles_gom.cpp, loaded with dlopen) for
+// --method gom|segment. Both sides are built from this header by the same build.
+#pragma once
+
+#include <cstdio>
+#include <set>
+#include <string>
+
+#include "gaitkin/trial.hpp"
+#include "gaitkin/version.hpp"
+
+namespace gaitkin::cli {
+
+struct AnglesOptions {
+  std::string trial;            ///< TRIAL
+  std::string subject;          ///< --subject, empty: TRIAL's PROCESSING group
+  std::string static_path;      ///< --static
+  std::string out = "-";        ///< -o, --out
+  std::string prefix;           ///< --prefix
+  std::string kinect_skeleton;  ///< --kinect-skeleton
+  std::string walking = "toward";
+  std::string method = "pig";
+  std::string model;  ///< --model MODEL.json
+  std::string poses;  ///< --poses
+  std::string knee = "ball";
+  std::string ankle = "universal";  ///< already "ball" when --knee is not ball and --ankle absent
+  bool stats = false, summary = false, static_trial = false, no_heel = false;
+  int threads = 1;
+  double cutoff_hz = 0;             ///< --cutoff, 0: no low-pass filter of the markers
+  int order = 2;                    ///< --order (design order of the Butterworth filter)
+  long fill_gaps = 0;               ///< --fill-gaps, 0: no gap filling
+  std::set<std::string> given;      ///< long names given on the command line ("--knee")
+  std::set<std::string> from_file;  ///< long names whose value came from --config
+  bool has(const std::string& name) const {
+    return given.count(name) != 0 || from_file.count(name) != 0;
+  }
+};
+
+/// What the executable and the gom module must agree on before one calls the other.
+inline std::string gom_module_abi() {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "gaitkin %s options %zu trial %zu string %zu", version_string(),
+                sizeof(AnglesOptions), sizeof(Trial), sizeof(std::string));
+  return buf;
+}
+
+/// The gom module's entry point, `gaitkin_cli_gom_run`: 0 on success, else 1 (an error) or 2
+/// (a usage error) with the message in *error; it never throws.
+using GomModuleRun = int (*)(const AnglesOptions* options, const Trial* trial,
+                             const std::string* command_line, std::string* error);
+/// The gom module's `gaitkin_cli_gom_abi`: its gom_module_abi().
+using GomModuleAbi = const char* (*)();
+
+}  // namespace gaitkin::cli

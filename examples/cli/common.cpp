@@ -1,0 +1,113 @@
+// Code that both the gaitkin executable and its gom module (cmd_angles_gom.cpp) need: the
+// subject and static calibration of `gaitkin angles`, its reports and its writer, and the
+// command line stored in the files gaitkin writes. Compiled into both (the module has no access
+// to the executable's symbols).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "commands.hpp"
+#include "gaitkin/io/csv.hpp"
+#include "gaitkin/io/subject_file.hpp"
+#include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/pig/lower_body.hpp"
+
+namespace gaitkin::cli {
+namespace {
+
+std::string& stored_command_line() {
+  static std::string line;
+  return line;
+}
+
+// A copy of `trial` with the angles as POINT:ANGLES points (as Nexus stores its model outputs)
+// and the joint centres as plain points, replacing points of the same names.
+Trial trial_with_outputs(const Trial& trial, const Table& t) {
+  Trial out = trial;
+  const std::size_t frames = trial.frame_count();
+  for (std::size_t c = 2; c + 2 < t.column_count(); c += 3) {
+    const std::string name = t.names[c].substr(0, t.names[c].size() - 2);  // drop "_X"
+    const bool angle = name.find("Angles") != std::string::npos;
+    std::size_t p;
+    if (auto found = out.find(name)) {
+      p = *found;
+      out.kinds[p] = angle ? PointKind::Angle : PointKind::ModelOutput;
+    } else {
+      p = out.add_point(name, angle ? PointKind::Angle : PointKind::ModelOutput, frames,
+                        angle ? "gaitkin Plug-in-Gait angle (deg)" : "gaitkin joint centre (mm)");
+    }
+    for (std::size_t f = 0; f < frames; ++f)
+      out.point(f, p) = Eigen::Vector3d(t.columns[c][f], t.columns[c + 1][f], t.columns[c + 2][f]);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string command_line() { return stored_command_line(); }
+void set_command_line(const std::string& line) { stored_command_line() = line; }
+
+AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
+  AnglesSubject out;
+  SubjectMeasurements& m = out.measurements;
+  if (!o.subject.empty()) {
+    try {
+      m = io::read_subject(o.subject);
+    } catch (const InvalidArgument& e) {
+      throw UsageError(std::string("--subject: ") + e.what());
+    }
+  } else {
+    m = subject_from_parameters(trial.parameters);
+  }
+  if (m.empty())
+    throw InvalidArgument("'" + o.trial +
+                          "' holds no subject measurements (no PROCESSING group): give --subject");
+  if (o.static_path.empty()) return out;
+  out.static_trial = io::read_trial(o.static_path);
+  const Trial& st = *out.static_trial;
+  const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, o.prefix);
+  std::fprintf(stderr, "static calibration from %s (frames used: L %zu, R %zu):\n",
+               o.static_path.c_str(), cal.frames_used[0], cal.frames_used[1]);
+  const char* names[4] = {measurement::kLeftStaticPlantFlex, measurement::kLeftStaticRotOff,
+                          measurement::kRightStaticPlantFlex, measurement::kRightStaticRotOff};
+  const double values[4] = {cal.static_plant_flex[0], cal.static_rot_off[0],
+                            cal.static_plant_flex[1], cal.static_rot_off[1]};
+  for (int i = 0; i < 4; ++i) {
+    const auto before = m.get(names[i]);
+    if (before)
+      std::fprintf(stderr, "  %-22s %.10f rad  (subject: %.10f, difference %.2e)\n", names[i],
+                   values[i], *before, values[i] - *before);
+    else
+      std::fprintf(stderr, "  %-22s %.10f rad  (subject: none)\n", names[i], values[i]);
+    if (!std::isfinite(values[i]))
+      throw InvalidArgument("static calibration: no frame of '" + o.static_path +
+                            "' has all the markers of that side");
+  }
+  m = cal.applied_to(m);
+  return out;
+}
+
+void report_defaults(const PigModel& model) {
+  if (model.defaulted().empty()) return;
+  std::string list;
+  for (const std::string& d : model.defaulted()) list += (list.empty() ? "" : ", ") + d;
+  std::fprintf(stderr, "Plug-in-Gait defaults used for: %s\n", list.c_str());
+}
+
+void warn_no_progression(const PigProgression& p) {
+  if (!p.R_lab_progression.allFinite())
+    std::fprintf(stderr,
+                 "warning: no progression frame (LASI never valid): pelvis and foot "
+                 "progression angles are empty\n");
+}
+
+void write_angles(const Trial& trial, const Table& t, const std::string& out_path) {
+  if (io::format_from_path(out_path) == io::TrialFormat::C3d)
+    io::write_trial(trial_with_outputs(trial, t), out_path, command_line());
+  else if (io::format_from_path(out_path) == io::TrialFormat::Csv)
+    io::write_csv(out_path, t);
+  else
+    throw UsageError("--out: expected a .csv or .c3d file or '-', got '" + out_path + "'");
+}
+
+}  // namespace gaitkin::cli
