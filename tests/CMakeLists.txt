@@ -123,4 +123,21 @@ if(GAITKIN_BUILD_CLI)
   add_test(NAME cli_signals
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh $<TARGET_FILE:gaitkin_cli>
             ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_signals)
+  add_test(NAME cli_parsing
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_parsing.sh $<TARGET_FILE:gaitkin_cli>
+            ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_parsing)
+  # The executable does not link Ceres; the same check finds it in the gom module.
+  set(_gaitkin_cli_module "")
+  if(GAITKIN_HAVE_CERES)
+    set(_gaitkin_cli_module $<TARGET_FILE:gaitkin_cli_gom>)
+  endif()
+  add_test(NAME cli_no_ceres
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_no_ceres.sh $<TARGET_FILE:gaitkin_cli>
+            ${_gaitkin_cli_module})
+  set_tests_properties(cli_no_ceres PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  if(GAITKIN_INSTALL AND GAITKIN_HAVE_CERES)
+    add_test(NAME cli_installed
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_installed.sh ${PROJECT_BINARY_DIR}
+              ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_installed)
+  endif()
 endif()
