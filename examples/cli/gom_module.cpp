@@ -44,7 +44,7 @@ int run_angles_gom_module(const AnglesOptions& o, const Trial& trial) {
     looked += (looked.empty() ? "" : ", ") + p.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(p, ec)) continue;
-    handle = ::dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);
+    handle = ::dlopen(p.c_str(), RTLD_LAZY | RTLD_LOCAL);
     if (!handle) {
       const char* why = ::dlerror();
       throw IoError(p.string(), std::string("cannot load the gom module: ") +
