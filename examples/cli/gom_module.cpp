@@ -1,5 +1,5 @@
 // Loads the gom module (gaitkin-gom.so, built from cmd_angles_gom.cpp) for `gaitkin angles
-// --method gom|segment`: only that path needs Ceres and its two dozen shared libraries, so the
+// --method gom|segment`: only that path needs Ceres and its twenty shared libraries, so the
 // executable does not link them and every other subcommand starts without them
 // (docs/architecture.md, docs/performance.md). The module is looked for next to the executable
 // (the build tree), then in the install's library folder (GAITKIN_CLI_MODULE_DIR, relative to

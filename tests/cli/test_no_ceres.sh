@@ -2,7 +2,7 @@
 # The gaitkin executable does not load Ceres, run by ctest:  test_no_ceres.sh GAITKIN [MODULE]
 # Only `angles --method gom|segment` needs Ceres, and it lives in the gom module that gaitkin
 # dlopen()s for that path (docs/architecture.md); every other subcommand starts without Ceres's
-# two dozen shared libraries. Debian's CMake package links Ceres itself statically (libceres.a),
+# twenty shared libraries. Debian's CMake package links Ceres itself statically (libceres.a),
 # so ldd shows Ceres as its dependencies (glog, gflags, SuiteSparse, LAPACK; libceres where it
 # is a shared library) and nm as ceres:: symbols. With MODULE (the gom module, built when Ceres
 # was found) the same checks must find Ceres there: they can fail.
