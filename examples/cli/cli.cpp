@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
@@ -299,6 +300,21 @@ void apply_pipeline_file(CLI::App& app, const std::string& path, std::set<std::s
     throw CLI::FileError("--config: cannot read '" + path + "'");
   }
   const std::string where = "--config '" + path + "': ";
+  // CLI11's reader skips lines shorter than three characters: refuse them instead, a file with
+  // a line it does not understand is malformed.
+  {
+    std::ifstream in(path);
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      const auto first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == ';' || line[first] == '#') continue;
+      const auto last = line.find_last_not_of(" \t\r");
+      if (last - first + 1 < 3)
+        throw CLI::ConfigError(where + "line " + std::to_string(n) + " '" +
+                               line.substr(first, last - first + 1) +
+                               "' is neither [section] nor key = value");
+    }
+  }
   std::set<std::string> seen;
   for (const CLI::ConfigItem& item : items) {
     if (item.name == "++" || item.name == "--") continue;  // CLI11's section markers

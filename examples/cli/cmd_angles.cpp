@@ -118,6 +118,8 @@ int run_angles(AnglesOptions a) {
   std::error_code ec;
   if (a.out != "-" && (a.out == a.trial || std::filesystem::equivalent(a.trial, a.out, ec)))
     throw UsageError("TRIAL and --out are the same file; gaitkin never overwrites its input");
+  if (a.given.count("--order") && a.cutoff_hz <= 0)
+    throw UsageError("--order goes with --cutoff (no filter is run without a cut-off)");
   // A knee other than ball takes the ball ankle unless --ankle says otherwise (the universal
   // ankle needs a ball knee).
   if (a.knee != "ball" && !a.has("--ankle")) a.ankle = "ball";
