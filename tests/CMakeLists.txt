@@ -22,6 +22,7 @@ function(gaitkin_add_test name)
 endfunction()
 
 gaitkin_add_test(test_error test_error.cpp)
+gaitkin_add_test(test_rigid_fit test_rigid_fit.cpp)
 gaitkin_add_test(test_rotation test_rotation.cpp LIBS nlohmann_json::nlohmann_json)
 gaitkin_add_test(test_trial test_trial.cpp)
 gaitkin_add_test(test_io_subject_file test_io_subject_file.cpp LIBS gaitkin::io)

@@ -9,7 +9,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <Eigen/LU>
 
 #include <algorithm>
 #include <array>
@@ -154,7 +153,13 @@ inline SecondOrderSections butterworth_sos(int order, double cutoff_hz, double r
 namespace detail {
 
 /// Initial state of a direct-form-II-transposed filter for a unit step (scipy's lfilter_zi):
-/// solves (I - A^T) zi = b[1:] - a[1:] b[0], A the companion matrix of a.
+/// the solution of (I - A^T) zi = B, B = b[1:] - a[1:] b[0], A the companion matrix of a
+/// (a[0] = 1 after normalising). Row i of that system reads a[i+1] z0 + z_i - z_{i+1} = B_i
+/// (the last row without z_{i+1}), so every z_i = p_i z0 + q_i with p_0 = 1, q_0 = 0,
+/// p_{i+1} = p_i + a[i+1], q_{i+1} = q_i - B_i, and the last row gives
+/// z0 = (B_{m-1} - q_{m-1}) / sum(a): the system solved by substitution instead of a general
+/// LU (same solution; sum(a) = 0 only for a pole at z = 1, which no stable filter has, and
+/// then the state is NaN).
 inline std::vector<double> lfilter_zi(std::vector<double> b, std::vector<double> a) {
   const double a0 = a.front();
   for (double& v : b) v /= a0;
@@ -163,17 +168,19 @@ inline std::vector<double> lfilter_zi(std::vector<double> b, std::vector<double>
   a.resize(n, 0.0);
   b.resize(n, 0.0);
   if (n < 2) return {};
-  const Eigen::Index m = static_cast<Eigen::Index>(n - 1);
-  Eigen::MatrixXd I_minus_At = Eigen::MatrixXd::Identity(m, m);
-  // companion(a): first row -a[1:], ones on the subdiagonal; its transpose has -a[1:] in
-  // the first column and ones on the superdiagonal.
-  for (Eigen::Index i = 0; i < m; ++i) I_minus_At(i, 0) += a[static_cast<std::size_t>(i + 1)];
-  for (Eigen::Index i = 0; i + 1 < m; ++i) I_minus_At(i, i + 1) -= 1.0;
-  Eigen::VectorXd B(m);
-  for (Eigen::Index i = 0; i < m; ++i)
-    B[i] = b[static_cast<std::size_t>(i + 1)] - a[static_cast<std::size_t>(i + 1)] * b[0];
-  const Eigen::VectorXd zi = I_minus_At.partialPivLu().solve(B);
-  return std::vector<double>(zi.data(), zi.data() + m);
+  const std::size_t m = n - 1;
+  std::vector<double> q(m, 0.0);  // z_i = p_i z0 + q_i
+  double sum_a = 0.0;
+  for (double v : a) sum_a += v;
+  for (std::size_t i = 0; i + 1 < m; ++i) q[i + 1] = q[i] - (b[i + 1] - a[i + 1] * b[0]);
+  const double z0 = ((b[m] - a[m] * b[0]) - q[m - 1]) / sum_a;
+  std::vector<double> zi(m);
+  double p = 1.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    zi[i] = p * z0 + q[i];
+    p += a[i + 1];
+  }
+  return zi;
 }
 
 /// Runs a direct-form-II-transposed filter in place over x with state z (length n - 1).
