@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <limits>
 #include <new>
+#include <optional>
 #include <string>
 
 #include "gaitkin/io/c3d_reader.hpp"
@@ -107,16 +108,23 @@ void print_errors(const char* what, const ViconErrors& e) {
                 e.centre[c][2]);
 }
 
+// The gates: what the code achieves on both Vicon trials, with a margin, so that a regression
+// of more than about one order of magnitude fails. Vicon stores its outputs as float32 (a step
+// of 7.6e-6 deg at 100 deg, 1.2e-4 mm at 1000 mm); measured here: angles within 7.2e-6 deg,
+// joint centres within 2.9e-4 mm, on every frame of Movement_trial and Static_trial.
+constexpr double kViconAngleGateDeg = 1e-4;
+constexpr double kViconCentreGateMm = 1e-3;
+
 void check_errors(const ViconErrors& e) {
   for (int a = 0; a < kPigAngleCount; ++a)
     for (int x = 0; x < 3; ++x) {
       INFO(kPigAngleNames[a] << " component " << x);
-      CHECK(e.angle[a][x] < 0.01);
+      CHECK(e.angle[a][x] < kViconAngleGateDeg);
     }
   for (int c = 0; c < kPigCentreCount; ++c)
     for (int x = 0; x < 3; ++x) {
       INFO(kPigCentreNames[c] << " component " << x);
-      CHECK(e.centre[c][x] < 0.1);
+      CHECK(e.centre[c][x] < kViconCentreGateMm);
     }
 }
 
@@ -135,6 +143,43 @@ TEST_CASE("Plug-in-Gait reproduces Vicon Nexus on Movement_trial.c3d", "[plugin_
   const ViconErrors e = compare_with_vicon(trial, r);
   print_errors("Movement_trial", e);
   check_errors(e);
+}
+
+TEST_CASE("two subjects in one trial: each subject's markers, never the other's",
+          "[plugin_gait][prefix]") {
+  // Movement_trial's markers twice, as subjects A (moved 2 m along Y) and B, with B's LKNE
+  // missing: Plug-in-Gait of B must refuse (naming B:LKNE), never borrow A's knee marker.
+  const Trial one = io::read_c3d(kDir + "Movement_trial.c3d");
+  const PigModel model(test_vsk());
+  Trial two;
+  two.rate = one.rate;
+  two.first_frame = one.first_frame;
+  const std::size_t n = one.frame_count();
+  for (const char* prefix : {"A:", "B:"})
+    for (int m = 0; m < kPigMarkerCount; ++m) {
+      const std::string name = kPigMarkerNames[m];
+      if (std::string(prefix) == "B:" && name == "LKNE") continue;
+      const std::optional<std::size_t> src = one.find(name);
+      if (!src) continue;
+      const std::size_t p = two.add_point(prefix + name, gaitkin::PointKind::Marker, n);
+      for (std::size_t f = 0; f < n; ++f)
+        two.point(f, p) =
+            one.point(f, *src) +
+            (std::string(prefix) == "A:" ? Eigen::Vector3d(0, 2000, 0) : Eigen::Vector3d::Zero());
+    }
+  PigTrialOptions b;
+  b.subject_prefix = "B:";
+  CHECK_THROWS_WITH(pig_run_trial(model, two, b), Catch::Contains("'B:LKNE'"));
+  // Without a prefix the names are ambiguous: refused, naming both subjects' markers.
+  CHECK_THROWS_WITH(pig_run_trial(model, two), Catch::Contains("ambiguous"));
+  // Subject A, complete, gives Vicon's angles (the offset along Y changes no angle).
+  PigTrialOptions a;
+  a.subject_prefix = "A:";
+  const PigTrialResult ra = pig_run_trial(model, two, a);
+  const PigTrialResult r1 = pig_run_trial(model, one);
+  for (const char* c : {"LKneeAngles_X", "RHipAngles_Z", "LPelvisAngles_Y"})
+    for (std::size_t f = 0; f < n; ++f)
+      CHECK(ra.table.column(c)[f] == Approx(r1.table.column(c)[f]).margin(1e-9));
 }
 
 TEST_CASE("Plug-in-Gait reproduces Vicon Nexus on Static_trial.c3d (static foot)",

@@ -148,7 +148,7 @@ int run_angles(AnglesOptions a) {
   const PigModel model(m);
   report_defaults(model);
   PigTrialOptions o;
-  o.subject_prefix = a.prefix;
+  o.subject_prefix = marker_prefix(a, trial);
   if (a.static_trial) o.foot = PigFoot::Static;
   const auto start = std::chrono::steady_clock::now();
   const PigTrialResult r = pig_run_trial(model, trial, o);

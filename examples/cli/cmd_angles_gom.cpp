@@ -59,7 +59,7 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
     po.knee = gom::joint_type_from_string(a.knee);
     po.ankle = gom::joint_type_from_string(a.ankle);  // the executable checked the pair
     po.heel = !a.no_heel;
-    po.subject_prefix = a.prefix;
+    po.subject_prefix = marker_prefix(a, trial);
     const AnglesSubject subject = angles_subject(a, trial);
     const PigModel pig_model(subject.measurements);
     report_defaults(pig_model);
@@ -94,7 +94,8 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   if (user_model) {
     io::write_csv(out_path, gom::coordinate_table(model, r, trial));
   } else {
-    const PigProgression prog = pig_progression(trial, pig_find_markers(trial, a.prefix));
+    const PigProgression prog =
+        pig_progression(trial, pig_find_markers(trial, marker_prefix(a, trial)));
     warn_no_progression(prog);
     write_angles(trial, gom::pig_gom_table(*pig, r, trial, prog.R_lab_progression), out_path);
   }

@@ -58,6 +58,9 @@ struct AnglesSubject {
   std::optional<Trial> static_trial;  ///< the --static trial, when given
 };
 AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial);
+/// The subject prefix markers are looked up with in `trial`: --prefix when given, else the
+/// one prefix of a single-subject C3D file (SUBJECTS:LABEL_PREFIXES), else none (common.cpp).
+std::string marker_prefix(const AnglesOptions& o, const Trial& trial);
 /// Names on stderr the measurements that took Plug-in-Gait's defaults.
 void report_defaults(const PigModel& model);
 /// Warns on stderr when the trial has no progression frame.

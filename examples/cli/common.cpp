@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/subject_file.hpp"
 #include "gaitkin/io/trial_io.hpp"
@@ -47,6 +48,12 @@ Trial trial_with_outputs(const Trial& trial, const Table& t) {
 std::string command_line() { return stored_command_line(); }
 void set_command_line(const std::string& line) { stored_command_line() = line; }
 
+std::string marker_prefix(const AnglesOptions& o, const Trial& trial) {
+  if (o.given.count("--prefix")) return o.prefix;
+  const std::vector<std::string> prefixes = io::c3d_subject_prefixes(trial);
+  return prefixes.size() == 1 ? prefixes[0] : std::string();
+}
+
 AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
   AnglesSubject out;
   SubjectMeasurements& m = out.measurements;
@@ -65,7 +72,7 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
   if (o.static_path.empty()) return out;
   out.static_trial = io::read_trial(o.static_path);
   const Trial& st = *out.static_trial;
-  const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, o.prefix);
+  const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, marker_prefix(o, st));
   std::fprintf(stderr, "static calibration from %s (frames used: L %zu, R %zu):\n",
                o.static_path.c_str(), cal.frames_used[0], cal.frames_used[1]);
   const char* names[4] = {measurement::kLeftStaticPlantFlex, measurement::kLeftStaticRotOff,

@@ -74,14 +74,40 @@ struct Trial {
     return Eigen::Map<const Eigen::Vector3d>(positions.data() + 3 * (f * labels.size() + p));
   }
 
-  /// Index of the point called `name`. Matches the stored label exactly first, then the
-  /// label without its subject prefix ("Test:LASI" is found as "LASI"); nullopt if absent.
+  /// Index of the point called `name`, never another subject's:
+  /// - a label equal to `name` wins (the first in file order when a file repeats a label);
+  /// - a `name` with a subject prefix ("B:LKNE") never matches another prefix: nullopt when
+  ///   the trial has no "B:LKNE", even if it has "A:LKNE". In a trial whose labels carry no
+  ///   prefix at all (a file that does not use prefixes, as Nexus writes SUBJECTS:USES_PREFIXES
+  ///   = 0), it matches the unprefixed "LKNE": the file has one subject's names only;
+  /// - a `name` without one ("LKNE") also matches a prefixed label ("Test:LKNE") when exactly
+  ///   one subject has it; when several do ("A:LKNE", "B:LKNE") it throws InvalidArgument
+  ///   naming them (say which subject: "A:LKNE").
+  /// nullopt when absent.
   std::optional<std::size_t> find(const std::string& name) const {
     for (std::size_t i = 0; i < labels.size(); ++i)
       if (labels[i] == name) return i;
-    for (std::size_t i = 0; i < labels.size(); ++i)
-      if (strip_subject_prefix(labels[i]) == strip_subject_prefix(name)) return i;
-    return std::nullopt;
+    if (name.find(':') != std::string::npos) {
+      for (const std::string& l : labels)
+        if (l.find(':') != std::string::npos) return std::nullopt;
+      const std::string bare = strip_subject_prefix(name);
+      for (std::size_t i = 0; i < labels.size(); ++i)
+        if (labels[i] == bare) return i;
+      return std::nullopt;
+    }
+    // No label equals `name`, so every label that matches it here carries a prefix.
+    std::optional<std::size_t> found;
+    std::size_t count = 0;
+    std::string candidates;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      if (strip_subject_prefix(labels[i]) != name) continue;
+      candidates += (count++ ? ", '" : "'") + labels[i] + "'";
+      if (!found) found = i;
+    }
+    if (count > 1)
+      throw InvalidArgument("point '" + name + "' is ambiguous: the trial has " + candidates +
+                            " (name the subject, e.g. '" + labels[*found] + "')");
+    return found;
   }
   /// Like find(), but throws InvalidArgument naming the point when it is absent.
   std::size_t index_of(const std::string& name) const {
