@@ -145,6 +145,18 @@ TEST_CASE("Plug-in-Gait reproduces Vicon Nexus on Movement_trial.c3d", "[plugin_
   check_errors(e);
 }
 
+TEST_CASE("a walking trial given as the static trial is refused, with the distance",
+          "[plugin_gait][static]") {
+  // Before the check this returned LeftStaticPlantFlex 0.186 rad instead of 0.253: every ankle
+  // and foot angle 3.8 deg off, exit status 0.
+  const Trial walk = io::read_c3d(kDir + "Movement_trial.c3d");
+  CHECK_THROWS_WITH(pig_static_calibration(PigModel(test_vsk()), walk),
+                    Catch::Contains("expected a static trial") && Catch::Contains("moved"));
+  // The limit is the caller's: a generous one lets it through (and says how far it moved).
+  const PigStaticCalibration loose = pig_static_calibration(PigModel(test_vsk()), walk, "", 1e6);
+  CHECK(loose.pelvis_travel_mm > 500.0);
+}
+
 TEST_CASE("two subjects in one trial: each subject's markers, never the other's",
           "[plugin_gait][prefix]") {
   // Movement_trial's markers twice, as subjects A (moved 2 m along Y) and B, with B's LKNE
@@ -207,6 +219,12 @@ TEST_CASE("static calibration from Static_trial reproduces the .vsk offsets",
   const PigStaticCalibration cal = pig_static_calibration(PigModel(without), trial);
   CHECK(cal.frames_used[0] == trial.frame_count());
   CHECK(cal.frames_used[1] == trial.frame_count());
+  std::printf(
+      "   Static_trial: pelvis within %.1f mm of its mean; per-frame SD of PF %.2e / %.2e "
+      "rad, of RotOff %.2e / %.2e rad (L / R)\n",
+      cal.pelvis_travel_mm, cal.static_plant_flex_sd[0], cal.static_plant_flex_sd[1],
+      cal.static_rot_off_sd[0], cal.static_rot_off_sd[1]);
+  CHECK(cal.pelvis_travel_mm < 100.0);
   // The .vsk stores float32 values: agree to one float32 step at the value.
   const auto check = [](double ours, double stored, const char* name) {
     const float f = static_cast<float>(stored);

@@ -73,19 +73,25 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
   out.static_trial = io::read_trial(o.static_path);
   const Trial& st = *out.static_trial;
   const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, marker_prefix(o, st));
-  std::fprintf(stderr, "static calibration from %s (frames used: L %zu, R %zu):\n",
-               o.static_path.c_str(), cal.frames_used[0], cal.frames_used[1]);
+  std::fprintf(stderr,
+               "static calibration from %s (frames used: L %zu, R %zu; pelvis within %.1f mm of "
+               "its mean):\n",
+               o.static_path.c_str(), cal.frames_used[0], cal.frames_used[1], cal.pelvis_travel_mm);
   const char* names[4] = {measurement::kLeftStaticPlantFlex, measurement::kLeftStaticRotOff,
                           measurement::kRightStaticPlantFlex, measurement::kRightStaticRotOff};
   const double values[4] = {cal.static_plant_flex[0], cal.static_rot_off[0],
                             cal.static_plant_flex[1], cal.static_rot_off[1]};
+  const double sds[4] = {cal.static_plant_flex_sd[0], cal.static_rot_off_sd[0],
+                         cal.static_plant_flex_sd[1], cal.static_rot_off_sd[1]};
   for (int i = 0; i < 4; ++i) {
     const auto before = m.get(names[i]);
     if (before)
-      std::fprintf(stderr, "  %-22s %.10f rad  (subject: %.10f, difference %.2e)\n", names[i],
-                   values[i], *before, values[i] - *before);
+      std::fprintf(stderr,
+                   "  %-22s %.10f rad, per-frame SD %.1e  (subject: %.10f, difference %.2e)\n",
+                   names[i], values[i], sds[i], *before, values[i] - *before);
     else
-      std::fprintf(stderr, "  %-22s %.10f rad  (subject: none)\n", names[i], values[i]);
+      std::fprintf(stderr, "  %-22s %.10f rad, per-frame SD %.1e  (subject: none)\n", names[i],
+                   values[i], sds[i]);
     if (!std::isfinite(values[i]))
       throw InvalidArgument("static calibration: no frame of '" + o.static_path +
                             "' has all the markers of that side");

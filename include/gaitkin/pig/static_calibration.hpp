@@ -5,12 +5,14 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
 
+#include "gaitkin/error.hpp"
 #include "gaitkin/pig/lower_body.hpp"
 #include "gaitkin/pig/trial_runner.hpp"
 #include "gaitkin/side.hpp"
@@ -24,6 +26,13 @@ struct PigStaticCalibration {
   std::array<double, 2> static_plant_flex{};  ///< Left, Right (rad)
   std::array<double, 2> static_rot_off{};     ///< Left, Right (rad)
   std::array<std::size_t, 2> frames_used{};   ///< frames where that side's markers were valid
+  /// Standard deviation of the per-frame values behind each mean (rad): how steady the feet
+  /// were; a few hundredths of a degree for a subject standing still.
+  std::array<double, 2> static_plant_flex_sd{};
+  std::array<double, 2> static_rot_off_sd{};
+  /// How far the pelvis (ASIS midpoint) moved: its largest distance from its mean position
+  /// over the trial's frames (mm). Sway of a subject standing still is a few mm.
+  double pelvis_travel_mm = 0.0;
 
   /// `m` with Left/RightStaticPlantFlex and Left/RightStaticRotOff replaced by these values.
   SubjectMeasurements applied_to(SubjectMeasurements m) const {
@@ -41,12 +50,42 @@ struct PigStaticCalibration {
 /// pf = atan(-q_x / q_z), rot = atan(q_y / sqrt(q_x^2 + q_z^2)); StaticPlantFlex = mean pf,
 /// StaticRotOff = s mean rot (s = +1 left, -1 right). The model's own static offsets are not
 /// used. A side without any valid frame gets NaN. `prefix` as for pig_find_markers().
+///
+/// The trial must be static: when the pelvis moved more than `max_pelvis_travel_mm` from its
+/// mean position (a walking trial given as the static one), it throws InvalidArgument with the
+/// distance, instead of returning offsets that would bias every ankle and foot angle.
 inline PigStaticCalibration pig_static_calibration(const PigModel& model, const Trial& static_trial,
-                                                   const std::string& prefix = {}) {
+                                                   const std::string& prefix = {},
+                                                   double max_pelvis_travel_mm = 100.0) {
   static_trial.validate();
   const PigMarkerIndex ix = pig_find_markers(static_trial, prefix, PigFoot::Static);
   PigStaticCalibration cal;
-  double sum_pf[2] = {0, 0}, sum_rot[2] = {0, 0};
+  {
+    // The pelvis's mean position, then its largest distance from it.
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    std::size_t n = 0;
+    const auto mid = [&](std::size_t f) -> Eigen::Vector3d {
+      return 0.5 * (static_trial.point(f, static_cast<std::size_t>(ix.index[kLASI])) +
+                    static_trial.point(f, static_cast<std::size_t>(ix.index[kRASI])));
+    };
+    for (std::size_t f = 0; f < static_trial.frame_count(); ++f)
+      if (mid(f).allFinite()) {
+        sum += mid(f);
+        ++n;
+      }
+    if (n > 0) {
+      const Eigen::Vector3d mean = sum / static_cast<double>(n);
+      for (std::size_t f = 0; f < static_trial.frame_count(); ++f)
+        if (mid(f).allFinite())
+          cal.pelvis_travel_mm = std::max(cal.pelvis_travel_mm, (mid(f) - mean).norm());
+    }
+    if (!(cal.pelvis_travel_mm <= max_pelvis_travel_mm))
+      throw InvalidArgument(detail::concat(
+          "static calibration: expected a static trial (the pelvis within ", max_pelvis_travel_mm,
+          " mm of its mean position), got a pelvis that moved ", cal.pelvis_travel_mm,
+          " mm: is this a walking trial?"));
+  }
+  double sum_pf[2] = {0, 0}, sum_rot[2] = {0, 0}, sq_pf[2] = {0, 0}, sq_rot[2] = {0, 0};
   PigMarkers mk;
   PigData data;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
@@ -57,8 +96,12 @@ inline PigStaticCalibration pig_static_calibration(const PigModel& model, const 
       const Eigen::Vector3d q =
           data.foot_uncorrected[i].R_lab_seg.transpose() * data.foot_static[i].R_lab_seg.col(2);
       if (!q.allFinite()) continue;
-      sum_pf[i] += std::atan(-q.x() / q.z());
-      sum_rot[i] += std::atan(q.y() / std::sqrt(q.x() * q.x() + q.z() * q.z()));
+      const double pf = std::atan(-q.x() / q.z());
+      const double rot = std::atan(q.y() / std::sqrt(q.x() * q.x() + q.z() * q.z()));
+      sum_pf[i] += pf;
+      sum_rot[i] += rot;
+      sq_pf[i] += pf * pf;
+      sq_rot[i] += rot * rot;
       ++cal.frames_used[i];
     }
   }
@@ -68,6 +111,11 @@ inline PigStaticCalibration pig_static_calibration(const PigModel& model, const 
     cal.static_plant_flex[i] = n > 0 ? sum_pf[i] / n : nan;
     cal.static_rot_off[i] =
         n > 0 ? side_sign(i == 0 ? Side::Left : Side::Right) * sum_rot[i] / n : nan;
+    const auto sd = [&](double sum, double sq) {
+      return n > 1 ? std::sqrt(std::max(0.0, (sq - sum * sum / n) / (n - 1))) : nan;
+    };
+    cal.static_plant_flex_sd[i] = sd(sum_pf[i], sq_pf[i]);
+    cal.static_rot_off_sd[i] = sd(sum_rot[i], sq_rot[i]);
   }
   return cal;
 }
