@@ -145,6 +145,15 @@ TEST_CASE("Plug-in-Gait reproduces Vicon Nexus on Movement_trial.c3d", "[plugin_
   check_errors(e);
 }
 
+TEST_CASE("a default PigMarkerIndex has every marker absent, not point 0", "[plugin_gait]") {
+  const PigMarkerIndex ix{};
+  for (int m = 0; m < kPigMarkerCount; ++m) CHECK(ix.index[m] == -1);
+  const Trial trial = io::read_c3d(kDir + "Movement_trial.c3d");
+  PigMarkers mk;
+  pig_read_markers(trial, ix, 0, mk);
+  for (int m = 0; m < kPigMarkerCount; ++m) CHECK(mk[m].array().isNaN().all());
+}
+
 TEST_CASE("a walking trial given as the static trial is refused, with the distance",
           "[plugin_gait][static]") {
   // Before the check this returned LeftStaticPlantFlex 0.186 rad instead of 0.253: every ankle

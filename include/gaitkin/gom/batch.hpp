@@ -17,6 +17,7 @@
 #include <limits>
 #include <mutex>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -174,8 +175,20 @@ inline TrialResult solve_frames(const Model& model, const double* markers_lab,
   if (threads == 1) {
     work();
   } else {
+    // The calling thread is one of the workers. A thread the system refuses to create
+    // (std::system_error) only means fewer workers: the chunks are shared through `next`, so
+    // the ones running, this thread included, solve every frame; no joinable thread is ever
+    // destroyed (which would call std::terminate).
     std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work);
+    pool.reserve(threads - 1);
+    for (std::size_t t = 1; t < threads; ++t) {
+      try {
+        pool.emplace_back(work);
+      } catch (const std::system_error&) {
+        break;
+      }
+    }
+    work();
     for (std::thread& t : pool) t.join();
   }
   if (error) std::rethrow_exception(error);

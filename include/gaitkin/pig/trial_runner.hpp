@@ -25,8 +25,16 @@
 namespace gaitkin {
 
 /// Where each Plug-in-Gait marker sits in a trial's points; -1 when the trial has no such point.
+/// A default-constructed index has every marker absent (-1), never "point 0".
 struct PigMarkerIndex {
-  std::array<int, kPigMarkerCount> index{};
+  std::array<int, kPigMarkerCount> index = absent();
+
+ private:
+  static std::array<int, kPigMarkerCount> absent() {
+    std::array<int, kPigMarkerCount> a{};
+    a.fill(-1);
+    return a;
+  }
 };
 
 /// True when both PSIS markers were found (else the pelvis uses SACR).
