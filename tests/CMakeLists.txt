@@ -5,6 +5,9 @@ include(Catch)
 add_library(gaitkin_catch_main STATIC catch_main.cpp)
 target_link_libraries(gaitkin_catch_main PUBLIC Catch2::Catch2)
 target_compile_features(gaitkin_catch_main PUBLIC cxx_std_17)
+# Catch2's own main, not gaitkin code: no optimisation and no sanitizer instrumentation (about
+# 40 s of the sanitizer build's compile time); the tests themselves keep both.
+target_compile_options(gaitkin_catch_main PRIVATE -O0 -fno-sanitize=all)
 
 set(GAITKIN_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -82,9 +85,13 @@ if(GAITKIN_HEADER_CHECK)
     set(_tu "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
     file(CONFIGURE OUTPUT "${_tu}" CONTENT "#include <${_h}>\n#include <${_h}>\n${_probe}\n")
     list(APPEND _tus "${_tu}")
-    # Not for io/: with every inline function of <filesystem> emitted, libstdc++ 12's
+    # Only for the core headers (not the umbrellas, whose headers are each checked here). Not
+    # for io/: with every inline function of <filesystem> emitted, libstdc++ 12's
     # path::_List::type, which libstdc++.so does not export, is left undefined (a false alarm).
-    if(NOT _h MATCHES "^gaitkin/io[/.]")
+    # Not for gom/: emitting every inline function of Ceres costs a minute of the test run's
+    # compile time, and gom's entry points are templates the tests instantiate and link.
+    if(NOT _h MATCHES "^gaitkin/(io|gom)[/.]"
+       AND NOT _h MATCHES "^gaitkin/(gaitkin|pig|signal|stats|kinect)\\.hpp$")
       set_source_files_properties("${_tu}" PROPERTIES COMPILE_OPTIONS "-fkeep-inline-functions")
     endif()
   endforeach()
