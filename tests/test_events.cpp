@@ -12,7 +12,9 @@
 #include <string>
 
 #include "gaitkin/io/c3d_reader.hpp"
+#include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/signal/events.hpp"
+#include "support/rotated_trial.hpp"
 #include "support/synthetic_walker.hpp"
 
 namespace {
@@ -166,6 +168,44 @@ TEST_CASE("detection on the sample_03 Vicon trials against their manual events",
     }
   }
   CHECK(unmatched_off == 2);  // gait-pig.c3d and gait-raw.c3d, the same recording
+}
+
+TEST_CASE("detection in a Y-up, -Y-up or X-up lab finds the same events", "[events][vertical]") {
+  // The detector's horizontal plane is the lab's: with Z taken as vertical in a Y-up lab the
+  // "horizontal" travel and foot signals mix in the vertical. Signed axis permutations are
+  // exact, so the events must agree to rounding.
+  const gaitkin::Trial z_up = gaitkin::io::read_c3d(kSample03 + "gait-pig-nz.c3d");
+  const auto ref = gaitkin::detect_gait_events(z_up);
+  REQUIRE(ref.events.size() > 4);
+  CHECK(ref.info.vertical.source == gaitkin::VerticalSource::File);
+  const gaitkin::Spatiotemporal st_ref = gaitkin::spatiotemporal(z_up, ref.events);
+  const gaitkin::LabAxis expected_up[3] = {{1, 1}, {1, -1}, {0, 1}};
+  for (int which = 0; which < 3; ++which) {
+    const Eigen::Matrix3d M = gaitkin::test::lab_rotation(which);
+    INFO("rotation " << which);
+    gaitkin::Trial t = gaitkin::test::rotated_trial(z_up, M);
+    t.up.reset();
+    const auto d = gaitkin::detect_gait_events(t);
+    CHECK(d.info.vertical.source == gaitkin::VerticalSource::Inferred);
+    CHECK(d.info.vertical.up == expected_up[which]);
+    CHECK((M * ref.info.progression - d.info.progression).norm() < 1e-12);
+    REQUIRE(d.events.size() == ref.events.size());
+    for (std::size_t k = 0; k < d.events.size(); ++k) {
+      CHECK(d.events[k].side == ref.events[k].side);
+      CHECK(d.events[k].type == ref.events[k].type);
+      CHECK(std::abs(d.events[k].frame - ref.events[k].frame) < 1e-9);
+    }
+    gaitkin::EventDetectionOptions stated;
+    stated.up = expected_up[which];
+    const gaitkin::Spatiotemporal st = gaitkin::spatiotemporal(t, ref.events, stated);
+    CHECK(st.left.mean.stride_length_mm ==
+          Approx(st_ref.left.mean.stride_length_mm).epsilon(1e-12));
+    CHECK(st.right.mean.step_length_mm == Approx(st_ref.right.mean.step_length_mm).epsilon(1e-12));
+    gaitkin::EventDetectionOptions wrong;
+    wrong.up = gaitkin::LabAxis{};
+    CHECK_THROWS_WITH(gaitkin::detect_gait_events(t, wrong),
+                      Catch::Contains("the data look " + expected_up[which].name() + "-up"));
+  }
 }
 
 TEST_CASE("gait cycles run from one foot strike to the next of the same side", "[events]") {

@@ -836,6 +836,37 @@ TEST_CASE("a command line longer than a C3D dimension is stored in rows", "[c3d]
   CHECK(joined == cmd);
 }
 
+TEST_CASE("the vertical is read from POINT:Y_SCREEN and written there", "[c3d][vertical]") {
+  CHECK(read_c3d(data_path("vicon-pig/Movement_trial.c3d")).up == gaitkin::LabAxis{2, 1});
+  // sample_01 (X_SCREEN +Y, Y_SCREEN +Z, "Lab. axis along Y-screen"): +Z.
+  CHECK(read_c3d(data_path("c3d-formats/sample_01/Eb015pi.c3d")).up == gaitkin::LabAxis{2, 1});
+  Trial t;
+  t.rate = 50;
+  t.add_point("A", PointKind::Marker, 1);
+  t.point(0, 0) = Eigen::Vector3d(1, 2, 3);
+  CHECK_FALSE(read_bytes(write_c3d_bytes(t)).up);  // nothing stated, nothing written
+  t.up = gaitkin::LabAxis{1, 1};
+  const std::string b = write_c3d_bytes(t);
+  // The parameter records as the C3D specification lays them out: name, 2-byte offset to the
+  // next record, type -1 (char), 1 dimension of 2, then the characters.
+  const auto record = [&](const std::string& name) {
+    const std::size_t at = b.find(name);
+    REQUIRE(at != std::string::npos);
+    const auto* u = reinterpret_cast<const std::uint8_t*>(b.data()) + at + name.size() + 2;
+    CHECK(u[0] == 0xff);
+    CHECK(u[1] == 1);
+    CHECK(u[2] == 2);
+    return std::string(reinterpret_cast<const char*>(u + 3), 2);
+  };
+  CHECK(record("Y_SCREEN") == "+Y");
+  CHECK(record("X_SCREEN") == "+X");
+  CHECK(read_bytes(b).up == gaitkin::LabAxis{1, 1});
+  // A source's screen axes do not outlive a trial that no longer states them.
+  Trial r = read_bytes(b);
+  r.up.reset();
+  CHECK(write_c3d_bytes(r).find("Y_SCREEN") == std::string::npos);
+}
+
 TEST_CASE("the writer stores NaN as residual -1 with zero coordinates", "[c3d][write]") {
   Trial t;
   t.rate = 50;

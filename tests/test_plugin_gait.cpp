@@ -22,6 +22,7 @@ using namespace gaitkin;
 
 // The per-frame path must not allocate: every allocation is counted (checked below).
 #include "support/count_allocations.hpp"
+#include "support/rotated_trial.hpp"
 
 namespace {
 
@@ -143,6 +144,86 @@ TEST_CASE("Plug-in-Gait reproduces Vicon Nexus on Movement_trial.c3d", "[plugin_
   const ViconErrors e = compare_with_vicon(trial, r);
   print_errors("Movement_trial", e);
   check_errors(e);
+}
+
+TEST_CASE("a trial rotated into a Y-up, -Y-up or X-up lab gives the same angles",
+          "[plugin_gait][vertical]") {
+  // Before the lab's vertical was decided and checked, the Y-up copy ran without a warning
+  // and gave LPelvisAngles_X 78.36 deg at the first frame instead of 24.61 (hip and knee
+  // unchanged). Rotations by signed axis permutations are exact, so the angles must agree to
+  // rounding (1e-9 deg) and the joint centres must be the rotated ones (1e-9 mm).
+  const Trial z_up = io::read_c3d(kDir + "Movement_trial.c3d");
+  REQUIRE(z_up.up == LabAxis{2, 1});  // POINT:Y_SCREEN "+Z"
+  const PigModel model(test_vsk());
+  const PigTrialResult ref = pig_run_trial(model, z_up);
+  CHECK(ref.progression.vertical.source == VerticalSource::File);
+  CHECK(ref.progression.vertical.plates == 4);
+  CHECK(ref.progression.vertical.plate_angle_deg < 1e-6);
+  CHECK(ref.progression.vertical.pelvis_angle_deg < 30.0);
+  CHECK(ref.table.column("LPelvisAngles_X")[0] == Approx(24.61).margin(0.005));
+  const LabAxis expected_up[3] = {{1, 1}, {1, -1}, {0, 1}};
+  for (int which = 0; which < 3; ++which) {
+    const Eigen::Matrix3d M = test::lab_rotation(which);
+    const LabAxis up = expected_up[which];
+    INFO("rotation " << which << ", vertical " << up.name());
+    REQUIRE((M * Eigen::Vector3d::UnitZ()).isApprox(up.vector()));
+    Trial t = test::rotated_trial(z_up, M);
+    t.up.reset();  // a CSV or TRC file: it states no vertical
+    const auto same_outputs = [&](const PigTrialResult& r) {
+      double angle = 0, centre = 0;
+      for (std::size_t c = 2; c < ref.table.column_count(); ++c) {
+        const bool is_centre = ref.table.names[c].find("JC_") != std::string::npos;
+        for (std::size_t f = 0; f < z_up.frame_count(); ++f) {
+          if (is_centre) {
+            if (ref.table.names[c].back() != 'X') continue;
+            const Eigen::Vector3d a(ref.table.columns[c][f], ref.table.columns[c + 1][f],
+                                    ref.table.columns[c + 2][f]);
+            const Eigen::Vector3d b(r.table.columns[c][f], r.table.columns[c + 1][f],
+                                    r.table.columns[c + 2][f]);
+            centre = std::max(centre, (M * a - b).norm());
+          } else {
+            angle =
+                std::max(angle, std::abs(wrap180(ref.table.columns[c][f] - r.table.columns[c][f])));
+          }
+        }
+      }
+      CHECK(angle < 1e-9);
+      CHECK(centre < 1e-9);
+    };
+    // Inferred from the pelvis.
+    const PigTrialResult inferred = pig_run_trial(model, t);
+    CHECK(inferred.progression.vertical.source == VerticalSource::Inferred);
+    CHECK(inferred.progression.vertical.up == up);
+    CHECK(inferred.progression.vertical.pelvis_angle_deg ==
+          Approx(ref.progression.vertical.pelvis_angle_deg).margin(1e-9));
+    same_outputs(inferred);
+    // Stated by the caller.
+    PigTrialOptions stated;
+    stated.up = up;
+    const PigTrialResult s = pig_run_trial(model, t, stated);
+    CHECK(s.progression.vertical.source == VerticalSource::Stated);
+    same_outputs(s);
+    // Stated by the file.
+    Trial file = t;
+    file.up = up;
+    const PigTrialResult fr = pig_run_trial(model, file);
+    CHECK(fr.progression.vertical.source == VerticalSource::File);
+    same_outputs(fr);
+    // Contradicted: the caller says +Z, or the file kept Vicon's "+Z" after the rotation.
+    PigTrialOptions wrong;
+    wrong.up = LabAxis{};
+    CHECK_THROWS_WITH(pig_run_trial(model, t, wrong),
+                      Catch::Contains("the data look " + up.name() + "-up") &&
+                          Catch::Contains("--up " + up.name()));
+    Trial stale = t;
+    stale.up = LabAxis{};
+    CHECK_THROWS_WITH(pig_run_trial(model, stale), Catch::Contains("as the file states"));
+    // The force plates must agree too: markers rotated, plates not.
+    Trial plates_behind = test::rotated_trial(z_up, M, false);
+    plates_behind.up.reset();
+    CHECK_THROWS_WITH(pig_run_trial(model, plates_behind),
+                      Catch::Contains("force plate 1") && Catch::Contains("tilted 90"));
+  }
 }
 
 TEST_CASE("a default PigMarkerIndex has every marker absent, not point 0", "[plugin_gait]") {
@@ -802,6 +883,15 @@ TEST_CASE("progression frame snaps to the dominant lab axis", "[plugin_gait]") {
   CHECK(pig_progression_frame(Eigen::Vector3d(3, -5, 100)).isApprox(rz(-90), 1e-15));
   CHECK(pig_progression_frame(Eigen::Vector3d(4, -4, 0)).isApprox(rz(0), 1e-15));  // tie: X
   CHECK(pig_progression_frame(Eigen::Vector3d(0, 0, 7)).hasNaN());
+  // A Y-up lab: the horizontal axes are X and Z. (3, 100, -5): |z| wins, X_p = -Z, Z_p = +Y,
+  // Y_p = Z_p x X_p = (0, 1, 0) x (0, 0, -1) = (-1, 0, 0).
+  Eigen::Matrix3d yup;
+  yup << 0, -1, 0, 0, 0, 1, -1, 0, 0;
+  CHECK(pig_progression_frame(Eigen::Vector3d(3, 100, -5), LabAxis{1, 1}) == yup);
+  CHECK(pig_progression_frame(Eigen::Vector3d(0, 9, 0), LabAxis{1, 1}).hasNaN());
+  // An X-up lab: Y and Z; a tie goes to the lower-numbered axis, Y.
+  CHECK(pig_progression_frame(Eigen::Vector3d(50, -2, 2), LabAxis{0, 1}).col(0) ==
+        Eigen::Vector3d(0, -1, 0));
 }
 
 TEST_CASE("a standing trial takes its progression from the pelvis facing", "[plugin_gait]") {
@@ -811,7 +901,13 @@ TEST_CASE("a standing trial takes its progression from the pelvis facing", "[plu
     frames.push_back(synthetic_frame(model, rz(90), Eigen::Vector3d(0, 2.0 * f, 950), 1).mk);
   frames[20][kLASI].setConstant(kNaN);  // the middle block skips invalid frames
   const Trial t = trial_from_frames(frames);
-  const PigProgression p = pig_progression(t, pig_find_markers(t));
+  // The synthetic poses sweep pelvic tilt and obliquity far beyond walking (up to 90 and 40
+  // deg), past the vertical check's physiological 45 deg: this test states the lab's Z and
+  // turns the pelvis check off.
+  LabVerticalOptions z_up;
+  z_up.stated = LabAxis{};
+  z_up.max_pelvis_angle_deg = 180;
+  const PigProgression p = pig_progression(t, pig_find_markers(t), 800.0, z_up);
   CHECK_FALSE(p.from_displacement);
   CHECK(p.R_lab_progression.isApprox(rz(90), 1e-15));
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/trial.hpp"
 
 using gaitkin::PointKind;
@@ -74,4 +75,130 @@ TEST_CASE("add_point keeps existing samples and fills the new point with NaN", "
   CHECK_NOTHROW(t.validate());
   t.rate = 0;
   CHECK_THROWS_AS(t.validate(), gaitkin::InvalidArgument);
+}
+
+TEST_CASE("lab axes are read from their names, anything else is refused", "[trial][vertical]") {
+  using gaitkin::LabAxis;
+  CHECK(gaitkin::parse_lab_axis("+Y") == LabAxis{1, 1});
+  CHECK(gaitkin::parse_lab_axis("-z") == LabAxis{2, -1});
+  CHECK(gaitkin::parse_lab_axis(" X ") == LabAxis{0, 1});
+  for (const char* bad : {"", "+", "W", "+XY", "--Z", "Z+", "1"})
+    CHECK_FALSE(gaitkin::parse_lab_axis(bad));
+  CHECK_THROWS_WITH(gaitkin::lab_axis_from_string("up", "--up"),
+                    Catch::Contains("--up: expected one of +X -X +Y -Y +Z -Z, got 'up'"));
+  CHECK(LabAxis{1, -1}.name() == "-Y");
+  CHECK(LabAxis{}.vector() == Eigen::Vector3d(0, 0, 1));
+}
+
+namespace {
+gaitkin::Parameter screen(const char* name, const char* value) {
+  gaitkin::Parameter p;
+  p.name = name;
+  p.type = gaitkin::ParameterType::Char;
+  p.dimensions = {2};
+  p.strings = {value};
+  return p;
+}
+}  // namespace
+
+TEST_CASE("the vertical a C3D states is POINT:Y_SCREEN, unless the screen axes contradict",
+          "[trial][vertical]") {
+  gaitkin::ParameterSet ps;
+  CHECK_FALSE(gaitkin::lab_up_from_parameters(ps));
+  ps.groups.push_back(
+      {"POINT", "", 1, false, {screen("X_SCREEN", "+X"), screen("Y_SCREEN", "+Y")}});
+  CHECK(gaitkin::lab_up_from_parameters(ps) == gaitkin::LabAxis{1, 1});
+  ps.groups[0].parameters[0] = screen("X_SCREEN", "-Y");  // both along Y: says nothing
+  CHECK_FALSE(gaitkin::lab_up_from_parameters(ps));
+  ps.groups[0].parameters[1] = screen("Y_SCREEN", "up");
+  CHECK_FALSE(gaitkin::lab_up_from_parameters(ps));
+}
+
+TEST_CASE("without pelvis markers the vertical is stated, the file's or assumed +Z",
+          "[trial][vertical]") {
+  Trial t;
+  t.rate = 100;
+  t.add_point("LKNE", PointKind::Marker, 3);
+  gaitkin::LabVertical v = gaitkin::lab_vertical(t);
+  CHECK(v.source == gaitkin::VerticalSource::Assumed);
+  CHECK(v.up == gaitkin::LabAxis{});
+  CHECK(v.pelvis_frames == 0);
+  CHECK(std::isnan(v.pelvis_angle_deg));
+  t.up = gaitkin::LabAxis{1, 1};
+  CHECK(gaitkin::lab_vertical(t).source == gaitkin::VerticalSource::File);
+  gaitkin::LabVerticalOptions o;
+  o.stated = gaitkin::LabAxis{0, -1};
+  v = gaitkin::lab_vertical(t, o);
+  CHECK(v.source == gaitkin::VerticalSource::Stated);
+  CHECK(v.up == gaitkin::LabAxis{0, -1});
+}
+
+TEST_CASE("a pelvis tilted halfway between axes cannot tell the vertical", "[trial][vertical]") {
+  // Pelvis up axis = (ASIS midpoint - sacrum) x (LASI - RASI).
+  Trial t;
+  t.rate = 100;
+  const std::size_t l = t.add_point("LASI", PointKind::Marker, 2);
+  const std::size_t r = t.add_point("RASI", PointKind::Marker, 2);
+  const std::size_t s = t.add_point("SACR", PointKind::Marker, 2);
+  // (0, 100, 99.5) x (-240, 0, 0) = (0, -23880, 24000): 44.86 deg from +Z, nearer than -Y.
+  for (std::size_t f = 0; f < 2; ++f) {
+    t.point(f, l) = Eigen::Vector3d(-120, 0, 0);
+    t.point(f, r) = Eigen::Vector3d(120, 0, 0);
+    t.point(f, s) = Eigen::Vector3d(0, -100, -99.5);
+  }
+  const gaitkin::LabVertical v = gaitkin::lab_vertical(t);
+  CHECK(v.source == gaitkin::VerticalSource::Inferred);
+  CHECK(v.up == gaitkin::LabAxis{2, 1});
+  CHECK(v.pelvis_angle_deg == Approx(std::atan2(23880.0, 24000.0) * 180 / 3.14159265358979));
+  CHECK(v.pelvis_frames == 2);
+  // Up along (1, 1, 1) / sqrt 3, 54.7 deg from every axis: lateral L = (1, -1, 0) / sqrt 2,
+  // anterior A = L x up = (-1, -1, 2) / sqrt 6; LASI, RASI = +-120 L, SACR = -100 A.
+  const Eigen::Vector3d L = Eigen::Vector3d(1, -1, 0).normalized();
+  const Eigen::Vector3d A = Eigen::Vector3d(-1, -1, 2).normalized();
+  for (std::size_t f = 0; f < 2; ++f) {
+    t.point(f, l) = 120 * L;
+    t.point(f, r) = -120 * L;
+    t.point(f, s) = -100 * A;
+  }
+  CHECK_THROWS_WITH(gaitkin::lab_vertical(t), Catch::Contains("no lab axis is near it"));
+  // Stated, the same pelvis contradicts it.
+  gaitkin::LabVerticalOptions o;
+  o.stated = gaitkin::LabAxis{};
+  CHECK_THROWS_WITH(gaitkin::lab_vertical(t, o), Catch::Contains("54.7"));
+}
+
+TEST_CASE("level force plates confirm the vertical's axis for a pelvis tilted past 45 deg",
+          "[trial][vertical]") {
+  // Anterior (0, cos 50, sin 50) x lateral (-1, 0, 0) = (0, -sin 50, cos 50): 50 deg from +Z,
+  // 40 from -Y. Without plates the pelvis says -Y; one level plate fixes the axis at Z, and
+  // the pelvis then only has to point up.
+  Trial t;
+  t.rate = 100;
+  const std::size_t l = t.add_point("LASI", PointKind::Marker, 1);
+  const std::size_t r = t.add_point("RASI", PointKind::Marker, 1);
+  const std::size_t s = t.add_point("SACR", PointKind::Marker, 1);
+  const double a = 50 * 3.14159265358979323846 / 180;
+  t.point(0, l) = Eigen::Vector3d(-120, 0, 0);
+  t.point(0, r) = Eigen::Vector3d(120, 0, 0);
+  t.point(0, s) = -100 * Eigen::Vector3d(0, std::cos(a), std::sin(a));
+  t.up = gaitkin::LabAxis{};
+  CHECK_THROWS_WITH(gaitkin::lab_vertical(t), Catch::Contains("the data look -Y-up"));
+  gaitkin::Parameter corners;
+  corners.name = "CORNERS";
+  corners.type = gaitkin::ParameterType::Float;
+  corners.dimensions = {3, 4, 1};
+  corners.numbers = {0, 0, 0, 500, 0, 0, 500, 600, 0, 0, 600, 0};
+  t.parameters.groups.push_back({"FORCE_PLATFORM", "", 1, false, {corners}});
+  const gaitkin::LabVertical v = gaitkin::lab_vertical(t);
+  CHECK(v.up == gaitkin::LabAxis{});
+  CHECK(v.plates == 1);
+  CHECK(v.plate_angle_deg == 0.0);
+  CHECK(v.pelvis_angle_deg == Approx(50.0));
+  // The plates fix the axis, not the sign: the pelvis still refuses -Z.
+  t.up = gaitkin::LabAxis{2, -1};
+  CHECK_THROWS_WITH(gaitkin::lab_vertical(t), Catch::Contains("the pelvis points down"));
+  // A plate standing on its edge for the stated vertical is refused.
+  t.up = gaitkin::LabAxis{1, -1};
+  CHECK_THROWS_WITH(gaitkin::lab_vertical(t),
+                    Catch::Contains("force plate 1") && Catch::Contains("tilted 90"));
 }

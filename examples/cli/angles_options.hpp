@@ -18,6 +18,7 @@ struct AnglesOptions {
   std::string static_path;      ///< --static
   std::string out = "-";        ///< -o, --out
   std::string prefix;           ///< --prefix
+  std::string up;               ///< --up, empty: the file's or the data's vertical
   std::string kinect_skeleton;  ///< --kinect-skeleton
   std::string walking = "toward";
   std::string method = "pig";

@@ -13,6 +13,7 @@
 #include <system_error>
 #include <utility>
 
+#include "gaitkin/lab_axes.hpp"
 #include "gaitkin/version.hpp"
 
 namespace gaitkin::cli {
@@ -227,6 +228,21 @@ CLI::Option* add_prefix(CLI::App* app, std::string& into) {
       ->type_name("SUBJECT:");
 }
 
+CLI::Option* add_up(CLI::App* app, std::string& into) {
+  return app
+      ->add_option("--up", into,
+                   "the lab's vertical axis; default: the file's (C3D POINT:Y_SCREEN), else the\n"
+                   "lab axis the pelvis points up along; checked against the pelvis and the force\n"
+                   "plates, a contradiction is an error ([lab] in --config)")
+      ->type_name("+X|-X|+Y|-Y|+Z|-Z")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            return parse_lab_axis(v) ? std::string()
+                                     : "expected one of +X -X +Y -Y +Z -Z, got '" + v + "'";
+          },
+          ""));
+}
+
 CLI::Option* add_threads(CLI::App* app, int& into) {
   return app
       ->add_option("--threads", into,
@@ -274,7 +290,7 @@ CLI::Option* add_fill_gaps(CLI::App* app, long& into, const std::string& group) 
 const std::vector<PipelineKey>& pipeline_keys() {
   static const std::vector<PipelineKey> keys = {
       {"filter", "cutoff"}, {"filter", "order"}, {"gaps", "fill-gaps"}, {"model", "method"},
-      {"model", "knee"},    {"model", "ankle"},  {"model", "no-heel"},
+      {"model", "knee"},    {"model", "ankle"},  {"model", "no-heel"},  {"lab", "up"},
   };
   return keys;
 }

@@ -69,6 +69,8 @@ CLI::Option* add_subject(CLI::App* app, std::string& into);
 CLI::Option* add_static(CLI::App* app, std::string& into, const std::string& help);
 /// --prefix SUBJECT:.
 CLI::Option* add_prefix(CLI::App* app, std::string& into);
+/// --up +X|-X|+Y|-Y|+Z|-Z: the lab's vertical ([lab] up in --config).
+CLI::Option* add_up(CLI::App* app, std::string& into);
 /// --threads N (1 to 256).
 CLI::Option* add_threads(CLI::App* app, int& into);
 /// --walking toward|away.

@@ -60,7 +60,7 @@ int run_kinect_skeleton_angles(const AnglesOptions& a) {
     throw UsageError("--kinect-skeleton takes no TRIAL, --subject or --static");
   refuse_given(a,
                {"--method", "--model", "--threads", "--poses", "--knee", "--ankle", "--prefix",
-                "--no-heel", "--summary", "--cutoff", "--order", "--fill-gaps"},
+                "--no-heel", "--summary", "--cutoff", "--order", "--fill-gaps", "--up"},
                "does not go with --kinect-skeleton");
   const std::string& out_path = a.out;
   if (io::format_from_path(out_path) != io::TrialFormat::Csv)
@@ -86,7 +86,7 @@ void check_gom_options(const AnglesOptions& a) {
   refuse_given(a, {"--walking"}, "goes with --kinect-skeleton");
   const bool user_model = !a.model.empty();
   if (user_model) {
-    refuse_given(a, {"--knee", "--ankle", "--static", "--subject", "--prefix"},
+    refuse_given(a, {"--knee", "--ankle", "--static", "--subject", "--prefix", "--up"},
                  "goes with the Plug-in-Gait model (without --model), not with --model");
     refuse_given(a, {"--no-heel"}, "goes with the Plug-in-Gait model (without --model)");
     if (io::format_from_path(a.out) != io::TrialFormat::Csv)
@@ -149,11 +149,13 @@ int run_angles(AnglesOptions a) {
   report_defaults(model);
   PigTrialOptions o;
   o.subject_prefix = marker_prefix(a, trial);
+  o.up = stated_up(a.up);
   if (a.static_trial) o.foot = PigFoot::Static;
   const auto start = std::chrono::steady_clock::now();
   const PigTrialResult r = pig_run_trial(model, trial, o);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report_vertical(r.progression.vertical);
   warn_no_progression(r.progression);
   write_angles(trial, r.table, a.out);
   if (a.stats) {
@@ -197,7 +199,8 @@ Command add_angles(CLI::App& app) {
       app, "angles", "lower-body Plug-in-Gait angles and joint centres of a trial, as CSV",
       "gaitkin angles TRIAL [--subject SUBJECT.vsk|json|c3d] [--static STATIC.c3d]\n"
       "                     [-o|--out angles.csv|angles.c3d|-] [--stats] [--summary]\n"
-      "                     [--prefix SUBJECT:] [--static-trial] [--config pipeline.ini]\n"
+      "                     [--prefix SUBJECT:] [--up AXIS] [--static-trial]\n"
+      "                     [--config pipeline.ini]\n"
       "                     [--fill-gaps MAXFRAMES] [--cutoff HZ [--order N]]",
       kAnglesText);
   // First: its callback sets the other options from the file before their own callbacks run.
@@ -214,6 +217,7 @@ Command add_angles(CLI::App& app) {
              "run the static calibration on a static trial, report StaticPlantFlex and\n"
              "StaticRotOff beside the subject's values (stderr) and use them");
   add_prefix(sub, o->prefix);
+  add_up(sub, o->up);
   sub->add_flag("--static-trial", o->static_trial,
                 "treat TRIAL itself as a static trial (HEE-TOE foot, as Vicon outputs it there)");
   sub->add_flag("--stats", o->stats,

@@ -54,7 +54,13 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   // The model: a user's, or the Plug-in-Gait lower body calibrated on --static.
   std::optional<gom::PigGomModel> pig;
   std::vector<double> initial_q;
+  std::optional<PigProgression> prog;  // before the solve: a contradicted vertical stops here
   if (!user_model) {
+    LabVerticalOptions vertical;
+    vertical.stated = stated_up(a.up);
+    vertical.prefix = marker_prefix(a, trial);
+    prog = pig_progression(trial, pig_find_markers(trial, vertical.prefix), 800.0, vertical);
+    report_vertical(prog->vertical);
     gom::PigGomOptions po;
     po.knee = gom::joint_type_from_string(a.knee);
     po.ankle = gom::joint_type_from_string(a.ankle);  // the executable checked the pair
@@ -94,10 +100,8 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   if (user_model) {
     io::write_csv(out_path, gom::coordinate_table(model, r, trial));
   } else {
-    const PigProgression prog =
-        pig_progression(trial, pig_find_markers(trial, marker_prefix(a, trial)));
-    warn_no_progression(prog);
-    write_angles(trial, gom::pig_gom_table(*pig, r, trial, prog.R_lab_progression), out_path);
+    warn_no_progression(*prog);
+    write_angles(trial, gom::pig_gom_table(*pig, r, trial, prog->R_lab_progression), out_path);
   }
   if (!a.poses.empty()) io::write_csv(a.poses, gom::pose_table(model, r, trial));
   std::size_t too_few = 0, failed = 0;

@@ -55,7 +55,7 @@ struct SideCurves {
 };
 
 struct CyclesOptions {
-  std::string angles, trial, out, plot, summary;
+  std::string angles, trial, out, plot, summary, up;
   long points = 101;
 };
 
@@ -101,7 +101,13 @@ int run_cycles(const CyclesOptions& a) {
   // Events: stored, else detected.
   std::vector<GaitEvent> events = gait_events_from_trial(trial);
   const bool detected = events.empty();
-  if (detected) events = detect_gait_events(trial).events;
+  EventDetectionOptions detection;
+  detection.up = stated_up(a.up);
+  if (detected) {
+    const EventDetection d = detect_gait_events(trial, detection);
+    report_vertical(d.info.vertical);
+    events = d.events;
+  }
   SideCurves curves[2];
   std::vector<GaitCycle> cycles[2] = {gait_cycles(events, Side::Left),
                                       gait_cycles(events, Side::Right)};
@@ -200,7 +206,7 @@ int run_cycles(const CyclesOptions& a) {
   }
 
   if (!a.summary.empty()) {
-    const Spatiotemporal st = spatiotemporal(trial, events);
+    const Spatiotemporal st = spatiotemporal(trial, events, detection);
     auto params = [](const SpatiotemporalCycle& c) {
       nlohmann::ordered_json j;
       auto put = [&](const char* k, double v) {
@@ -258,7 +264,7 @@ Command add_cycles(CLI::App& app) {
       app, "cycles",
       "cut angles into gait cycles: normalised curves, mean/SD, plot, spatiotemporal",
       "gaitkin cycles ANGLES.csv --trial TRIAL.c3d [--points 101] -o|--out cycles.csv\n"
-      "                      [--plot cycles.svg] [--summary summary.json]",
+      "                      [--plot cycles.svg] [--summary summary.json] [--up AXIS]",
       "Cuts the angle columns (names holding 'Angle' if any, else all) of ANGLES.csv (gaitkin's\n"
       "CSV layout with a frame column, e.g. from gaitkin convert, or a Vicon Nexus export) into\n"
       "the gait cycles of TRIAL (its stored events, or detected ones when it stores none) and\n"
@@ -286,6 +292,7 @@ Command add_cycles(CLI::App& app) {
                   "the spatiotemporal parameters per side and cycle and their means, as JSON")
       ->type_name("summary.json")
       ->check(output_path({}, true));
+  add_up(sub, o->up);
   return {sub, [o] { return run_cycles(*o); }};
 }
 

@@ -29,7 +29,7 @@ std::string short_decimal(double v, int decimals) {
 namespace {
 
 struct EventsOptions {
-  std::string in, out = "-";
+  std::string in, out = "-", up;
   bool detect = false;
 };
 
@@ -44,16 +44,20 @@ int run_events(const EventsOptions& o) {
   std::vector<GaitEvent> events;
   if (!o.detect) events = gait_events_from_trial(trial);
   if (events.empty()) {
-    const EventDetection d = detect_gait_events(trial);
+    EventDetectionOptions options;
+    options.up = stated_up(o.up);
+    const EventDetection d = detect_gait_events(trial, options);
     events = d.events;
-    std::fprintf(stderr,
-                 "events: %s %zu events from the markers (sacrum %s, left %s/%s, right %s/%s, "
-                 "progression %.3f %.3f from the %s)\n",
-                 o.detect ? "detected" : "no events stored; detected", events.size(),
-                 d.info.sacrum.c_str(), d.info.left_strike_marker.c_str(),
-                 d.info.left_off_marker.c_str(), d.info.right_strike_marker.c_str(),
-                 d.info.right_off_marker.c_str(), d.info.progression.x(), d.info.progression.y(),
-                 d.info.from_travel ? "sacrum's travel" : "pelvis axis");
+    report_vertical(d.info.vertical);
+    const Eigen::Vector3d& p = d.info.progression;
+    std::fprintf(
+        stderr,
+        "events: %s %zu events from the markers (sacrum %s, left %s/%s, right %s/%s, "
+        "progression %.3f %.3f %.3f from the %s, vertical %s)\n",
+        o.detect ? "detected" : "no events stored; detected", events.size(), d.info.sacrum.c_str(),
+        d.info.left_strike_marker.c_str(), d.info.left_off_marker.c_str(),
+        d.info.right_strike_marker.c_str(), d.info.right_off_marker.c_str(), p.x(), p.y(), p.z(),
+        d.info.from_travel ? "sacrum's travel" : "pelvis axis", d.info.vertical.up.name().c_str());
   }
   if (format == io::TrialFormat::C3d) {
     // Keep the events that are not gait events ("General" and others), replace the rest.
@@ -90,7 +94,7 @@ Command add_events(CLI::App& app) {
   auto o = std::make_shared<EventsOptions>();
   CLI::App* sub = add_command(
       app, "events", "gait events of a trial: stored in its EVENT group or detected (Zeni 2008)",
-      "gaitkin events TRIAL [--detect] [-o|--out events.csv|trial.c3d]",
+      "gaitkin events TRIAL [--detect] [--up AXIS] [-o|--out events.csv|trial.c3d]",
       "The foot strikes and foot offs of a trial as CSV 'side,label,frame,time' (side Left or\n"
       "Right, label 'Foot Strike' or 'Foot Off'; frame = time x rate + 1, possibly\n"
       "fractional; time in seconds with frame 1 at 0 s, as C3D stores events), on standard\n"
@@ -99,6 +103,7 @@ Command add_events(CLI::App& app) {
       "without heel markers, and toe against the sacrum along the walking direction).\n");
   add_input(sub, "TRIAL", o->in, "the trial: .c3d, .trc or .csv");
   sub->add_flag("--detect", o->detect, "detect the events from the markers, ignoring stored ones");
+  add_up(sub, o->up);
   add_out(sub, o->out, "events.csv|trial.c3d|-",
           "the events as CSV (default '-': standard output), or a .c3d copy of the trial\n"
           "with these events in its EVENT group (other, non-gait events are kept)",

@@ -8,6 +8,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/subject.hpp"
 
 namespace gaitkin::cli {
@@ -88,6 +89,26 @@ int run_info(const InfoOptions& o) {
   j["subject_measurements"] = subj;
   j["analog_channels"] = t.analog.labels.size();
   j["analog_rate_hz"] = t.analog.rate;
+  // The lab's vertical: what the file states, what gaitkin decides, and whether the pelvis
+  // and the force plates agree (a contradiction is reported here, and refused by the commands
+  // that use the vertical).
+  nlohmann::ordered_json vertical;
+  vertical["file_states"] = t.up ? nlohmann::ordered_json(t.up->name()) : nullptr;
+  try {
+    LabVerticalOptions vo;
+    vo.prefix = marker_prefix(AnglesOptions{}, t);
+    const LabVertical v = lab_vertical(t, vo);
+    vertical["up"] = v.up.name();
+    vertical["source"] = vertical_source_name(v.source);
+    vertical["pelvis_angle_deg"] =
+        std::isfinite(v.pelvis_angle_deg) ? nlohmann::ordered_json(v.pelvis_angle_deg) : nullptr;
+    vertical["plates_checked"] = v.plates;
+    vertical["problem"] = nullptr;
+  } catch (const InvalidArgument& e) {
+    vertical["up"] = nullptr;
+    vertical["problem"] = e.what();
+  }
+  j["vertical"] = vertical;
 
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -110,6 +131,17 @@ int run_info(const InfoOptions& o) {
     std::printf("    %-8s %-12s %8.4f s (frame %.2f)\n", e.context.c_str(), e.label.c_str(),
                 e.time_s, e.time_s * t.rate + 1);
   std::printf("  analog      %zu channels at %g Hz\n", t.analog.labels.size(), t.analog.rate);
+  if (vertical["up"].is_null()) {
+    std::printf("  vertical    %s\n", vertical["problem"].get<std::string>().c_str());
+  } else {
+    std::printf("  vertical    %s (%s", vertical["up"].get<std::string>().c_str(),
+                vertical["source"].get<std::string>().c_str());
+    if (!vertical["pelvis_angle_deg"].is_null())
+      std::printf("; pelvis up axis %.1f deg from it", vertical["pelvis_angle_deg"].get<double>());
+    if (vertical["plates_checked"].get<std::size_t>() > 0)
+      std::printf("; %zu force plates horizontal", vertical["plates_checked"].get<std::size_t>());
+    std::printf(")\n");
+  }
   std::printf("  subject measurements %zu%s\n", subject.size(),
               subject.size() ? "" : " (none stored in the file)");
   for (const auto& [name, value] : subject.all())

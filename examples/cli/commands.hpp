@@ -6,6 +6,7 @@
 #include <string>
 
 #include "angles_options.hpp"
+#include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/pig.hpp"
 #include "gaitkin/subject.hpp"
 #include "gaitkin/table.hpp"
@@ -61,6 +62,10 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial);
 /// The subject prefix markers are looked up with in `trial`: --prefix when given, else the
 /// one prefix of a single-subject C3D file (SUBJECTS:LABEL_PREFIXES), else none (common.cpp).
 std::string marker_prefix(const AnglesOptions& o, const Trial& trial);
+/// The vertical --up states (empty: none).
+std::optional<LabAxis> stated_up(const std::string& up);
+/// Says on stderr how the lab's vertical was decided when neither the file nor --up stated it.
+void report_vertical(const LabVertical& v);
 /// Names on stderr the measurements that took Plug-in-Gait's defaults.
 void report_defaults(const PigModel& model);
 /// Warns on stderr when the trial has no progression frame.

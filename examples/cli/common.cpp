@@ -100,6 +100,25 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
   return out;
 }
 
+std::optional<LabAxis> stated_up(const std::string& up) {
+  if (up.empty()) return std::nullopt;
+  return lab_axis_from_string(up, "--up");
+}
+
+void report_vertical(const LabVertical& v) {
+  if (v.source != VerticalSource::Inferred && v.source != VerticalSource::Assumed) return;
+  if (v.source == VerticalSource::Inferred)
+    std::fprintf(stderr,
+                 "lab vertical: %s, inferred from the pelvis (its up axis %.1f deg from it over "
+                 "%zu frames; the file states none: give --up to state it)\n",
+                 v.up.name().c_str(), v.pelvis_angle_deg, v.pelvis_frames);
+  else
+    std::fprintf(stderr,
+                 "lab vertical: %s assumed (the file states none and has no pelvis markers to "
+                 "check it: give --up to state it)\n",
+                 v.up.name().c_str());
+}
+
 void report_defaults(const PigModel& model) {
   if (model.defaulted().empty()) return;
   std::string list;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
+#include "gaitkin/lab_axes.hpp"
 #include "gaitkin/parameters.hpp"
 
 namespace gaitkin {
@@ -55,6 +56,10 @@ struct Trial {
   std::vector<Event> events;
   AnalogData analog;
   ParameterSet parameters;  ///< every parameter group the source file held, kept for writing
+  /// The lab's vertical as the source states it (C3D POINT:Y_SCREEN; CSV and TRC files state
+  /// none), or as the caller sets it; nullopt when unknown. lab_vertical() decides and checks
+  /// the vertical from this, the user's statement and the data; the C3D writer records it.
+  std::optional<LabAxis> up;
 
   /// Number of points (markers and model outputs).
   std::size_t point_count() const noexcept { return labels.size(); }

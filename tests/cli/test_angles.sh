@@ -55,6 +55,40 @@ check "the .c3d output holds the same angles as the CSV (float32)" rmse_c3d_ok
 rmse_csv_ok() { awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
                     { if (!c || $c == "" || $c >= 0.01) bad = 1; n++ } END { exit bad || !c || n != 31 }' agree_vicon_csv.csv; }
 check "gaitkin agree Movement_trial.csv angles.csv: every RMSE below 0.01 deg (30 angles + average)" rmse_csv_ok
+# The lab's vertical (issue 13): Movement_trial turned into a Y-up lab, (x, y, z) -> (x, z, -y),
+# as a CSV (which states no vertical). Before, this ran silently with LPelvisAngles_X 78.36
+# instead of 24.61 at the first frame. Cells are moved as text (a number's sign flipped as
+# text), so the copy is exact.
+"$gk" convert "$d/Movement_trial.c3d" m.csv 2>/dev/null
+awk -F, 'BEGIN { OFS = "," }
+         NR == 1 { print; next }
+         { for (i = 3; i + 2 <= NF; i += 3) {
+             y = $(i + 1); z = $(i + 2)
+             if (y == "") ny = ""; else if (substr(y, 1, 1) == "-") ny = substr(y, 2); else ny = "-" y
+             $(i + 1) = z; $(i + 2) = ny
+           }
+           print }' m.csv > yup.csv
+"$gk" angles yup.csv --subject "$d/Test.vsk" --out y.csv 2>err.txt; rc=$?
+check "a Y-up CSV: the vertical is inferred from the pelvis and said on stderr" '[ $rc -eq 0 ] && grep -q "lab vertical: +Y, inferred from the pelvis" err.txt'
+"$gk" agree a.csv y.csv --columns "$cols" --format csv > agree_yup.csv
+rmse_yup_ok() { awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
+                    { if (!c || $c == "" || $c > 1e-9) bad = 1; n++ } END { exit bad || !c || n != 31 }' agree_yup.csv; }
+check "the Y-up copy gives the Z-up trial's 30 angles (RMSE < 1e-9 deg)" rmse_yup_ok
+check "LPelvisAngles_X at the first frame is 24.61 deg" 'awk -F, "NR == 2 { exit !(\$3 > 24.605 && \$3 < 24.615) }" y.csv'
+"$gk" angles yup.csv --subject "$d/Test.vsk" --up +Y --out y2.csv 2>err.txt; rc=$?
+check "--up +Y states it: same angles, no note" '[ $rc -eq 0 ] && ! grep -q "lab vertical" err.txt && cmp -s y.csv y2.csv'
+"$gk" angles yup.csv --subject "$d/Test.vsk" --up +Z --out y3.csv 2>err.txt; rc=$?
+check "--up +Z on the Y-up copy is refused, naming the axis the data show, nothing written" '[ $rc -eq 1 ] && grep -q "the data look +Y-up; state the vertical (--up +Y)" err.txt && [ ! -e y3.csv ]'
+"$gk" angles yup.csv --subject "$d/Test.vsk" --up W --out y4.csv 2>err.txt; rc=$?
+check "--up W is a usage error" '[ $rc -eq 2 ] && grep -q "expected one of +X -X +Y -Y +Z -Z" err.txt'
+printf '[lab]\nup = +Z\n' > lab.ini
+"$gk" angles yup.csv --subject "$d/Test.vsk" --config lab.ini --out y5.csv 2>err.txt; rc=$?
+check "[lab] up in --config is --up" '[ $rc -eq 1 ] && grep -q "the data look +Y-up" err.txt'
+"$gk" info yup.csv > info.txt
+check "gaitkin info shows the vertical it infers" 'grep -q "vertical    +Y (inferred; pelvis up axis" info.txt'
+"$gk" info "$d/Movement_trial.c3d" > info.txt
+check "gaitkin info: Movement_trial states +Z, 4 plates agree" 'grep -q "vertical    +Z (file; pelvis up axis [0-9.]* deg from it; 4 force plates horizontal)" info.txt'
+
 grep -v 'NAME="LeftKneeWidth"' "$d/Test.vsk" > noknee.vsk
 "$gk" angles "$d/Movement_trial.c3d" --subject noknee.vsk --out x.csv 2>err.txt; rc=$?
 check "a missing measurement fails with one line naming it" '[ $rc -eq 1 ] && [ $(wc -l < err.txt) -eq 1 ] && grep -q "LeftKneeWidth" err.txt && [ ! -e x.csv ]'

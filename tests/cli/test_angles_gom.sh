@@ -46,6 +46,11 @@ tilt_ok() { awk -F, 'NR==1 { for (i = 1; i <= NF; i++) { if ($i == "rmse") c = i
                     $0 ~ /LPelvisAngles_X/ { found = 1; if ($c == "" || $c > 5) bad = 1 } END { exit bad || !found }' agree_gom.csv; }
 check "GOM pelvis tilt stays within 5 deg RMS of Vicon's" tilt_ok
 "$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static "$v/Static_trial.c3d" \
+  --method gom --up +X --out gx.csv 2>err.txt; rc=$?
+check "--method gom --up +X on the Z-up trial is refused before the solve, nothing written" '[ $rc -eq 1 ] && grep -q "the data look +Z-up" err.txt && ! grep -q "^gom model" err.txt && [ ! -e gx.csv ]'
+"$gk" angles "$s/markers.csv" --method gom --model "$s/model.json" --up +Y --out q2.csv 2>err.txt; rc=$?
+check "--up with a user's --model is refused (its coordinates need no vertical)" '[ $rc -eq 2 ] && grep -q "\-\-up" err.txt'
+"$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static "$v/Static_trial.c3d" \
   --method segment --knee hinge --out seg.c3d 2>err.txt; rc=$?
 check "--method segment --knee hinge writes a C3D with the angles" '[ $rc -eq 0 ] && "$gk" info seg.c3d | grep -q LKneeAngles'
 "$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static "$v/Static_trial.c3d" \

@@ -28,6 +28,10 @@ check "--detect ignores the stored events" 'grep -q "^detected\|events: detected
 check "a .c3d output holds the detected events in its EVENT group" 'cmp -s det.csv det_back.csv'
 "$gk" info det.c3d --json > det.json
 check "the .c3d copy keeps the markers" 'grep -q "\"rate_hz\": 120" det.json && grep -q "\"RTOE\"" det.json'
+"$gk" events "$nz" --detect --up +Z > det_z.csv 2>err.txt
+check "--up +Z on a Z-up trial detects the same events" 'cmp -s det.csv det_z.csv && grep -q "vertical +Z)" err.txt'
+"$gk" events "$nz" --detect --up +Y > det_y.csv 2>err.txt; rc=$?
+check "--up +Y on a Z-up trial is refused: the pelvis says +Z" '[ $rc -eq 1 ] && grep -q "the data look +Z-up" err.txt'
 "$gk" events "$nz" --out "$nz" 2>err.txt; rc=$?
 check "events refuses to overwrite its input" '[ $rc -eq 2 ]'
 "$gk" events "$nz" --out ev.trc 2>err.txt; rc=$?
@@ -52,6 +56,8 @@ check "--cutoff is required" '[ $rc -eq 2 ]'
 check "a fractional order is a usage error" '[ $rc -eq 2 ]'
 
 # ---- cycles ------------------------------------------------------------------------------
+"$gk" cycles o.csv --trial "$nz" --out cyc_y.csv --summary sum_y.json --up -Y 2>err.txt; rc=$?
+check "cycles --up -Y on a Z-up trial is refused" '[ $rc -eq 1 ] && grep -q "the data look +Z-up" err.txt'
 "$gk" cycles o.csv --trial "$nz" --out cyc.csv --plot cyc.svg --summary sum.json 2>err.txt
 check "cycles succeeds" '[ -s cyc.csv ] && [ -s cyc.svg ] && [ -s sum.json ]'
 check "long layout: side,cycle,percent then angles" 'head -1 cyc.csv | grep -q "^side,cycle,percent,LHipAngles_X,"'

@@ -33,6 +33,7 @@
 #include "gaitkin/io/detail/c3d_bytes.hpp"
 #include "gaitkin/io/detail/c3d_parameters.hpp"
 #include "gaitkin/io/detail/file.hpp"
+#include "gaitkin/lab_axes.hpp"
 #include "gaitkin/parameters.hpp"
 #include "gaitkin/trial.hpp"
 #include "gaitkin/version.hpp"
@@ -298,6 +299,7 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
   std::vector<C3dParameterLocation> where;
   t.parameters = parse_c3d_parameters(f, poff + 4, pend, dec, &where);
   const ParameterSet& ps = t.parameters;
+  t.up = lab_up_from_parameters(ps);
   const ParameterGroup* point = ps.group("POINT");
   const ParameterGroup* analog = ps.group("ANALOG");
   auto location = [&](const ParameterGroup* g, const std::string& name) -> std::uint64_t {

@@ -22,6 +22,7 @@
 #include "gaitkin/io/detail/c3d_bytes.hpp"
 #include "gaitkin/io/detail/c3d_parameters.hpp"
 #include "gaitkin/io/detail/file.hpp"
+#include "gaitkin/lab_axes.hpp"
 #include "gaitkin/parameters.hpp"
 #include "gaitkin/trial.hpp"
 #include "gaitkin/version.hpp"
@@ -222,6 +223,15 @@ inline std::string write_c3d_bytes(const Trial& trial, const C3dWriteOptions& op
   c3d_put(point, c3d_scalar("SCALE", ParameterType::Float, scale));
   c3d_put(point, c3d_scalar("RATE", ParameterType::Float, c3d_to_float(trial.rate)));
   c3d_put(point, c3d_string("UNITS", "mm"));
+  // The vertical, as the C3D specification's front view (Y_SCREEN up). Trial::up is what the
+  // trial says; screen axes copied from a source it no longer matches are not written.
+  if (trial.up) {
+    c3d_put(point, c3d_string("X_SCREEN", lab_screen_x_for(*trial.up, trial.parameters).name()));
+    c3d_put(point, c3d_string("Y_SCREEN", trial.up->name()));
+  } else {
+    c3d_remove(point, "X_SCREEN");
+    c3d_remove(point, "Y_SCREEN");
+  }
   c3d_put_strings(point, "LABELS", trial.labels, 4);
   c3d_put_strings(point, "DESCRIPTIONS", trial.descriptions, 1);
   for (PointKind kind : c3d_listed_kinds) {

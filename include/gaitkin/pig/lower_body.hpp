@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
+#include "gaitkin/lab_axes.hpp"
 #include "gaitkin/pig/joint_centres.hpp"
 #include "gaitkin/rotation.hpp"
 #include "gaitkin/segment_frame.hpp"
@@ -429,27 +430,22 @@ void pig_compute_frame(const PigModel& model, PigDataT<Scalar>& data, const PigM
 
 // ---- progression frame -------------------------------------------------------------------
 
-/// The progression frame of a trial (section 8).
-struct PigProgression {
-  Eigen::Matrix3d R_lab_progression = Eigen::Matrix3d::Constant(
-      std::numeric_limits<double>::quiet_NaN());  ///< columns: forward, left, up
-  Eigen::Vector3d direction =
-      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< the vector snapped
-  bool from_displacement = false;  ///< true: LASI displacement; false: mid-trial pelvis facing
-};
-
-/// Snaps a direction to the lab's horizontal axes (section 8 step 4): X_p = (sign v_x, 0, 0)
-/// when |v_x| >= |v_y|, else (0, sign v_y, 0); Z_p = (0, 0, 1), Y_p = Z_p x X_p. NaN when v
-/// has no horizontal component or is not finite.
-inline Eigen::Matrix3d pig_progression_frame(const Eigen::Vector3d& v) {
+/// Snaps a direction to the lab's horizontal axes (section 8 step 4). In a Z-up lab (Vicon's):
+/// X_p = (sign v_x, 0, 0) when |v_x| >= |v_y|, else (0, sign v_y, 0); Z_p = (0, 0, 1),
+/// Y_p = Z_p x X_p. In a lab whose vertical is `up`, the same with the two lab axes
+/// perpendicular to it (the lower-numbered one wins a tie) and Z_p = up, so that a trial and
+/// its copy rotated into another lab give the same angles. NaN when v has no horizontal
+/// component or is not finite.
+inline Eigen::Matrix3d pig_progression_frame(const Eigen::Vector3d& v, const LabAxis& up = {}) {
   Eigen::Matrix3d R = Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN());
-  if (!v.allFinite() || (v.x() == 0.0 && v.y() == 0.0)) return R;
+  const int h1 = up.axis == 0 ? 1 : 0, h2 = up.axis == 2 ? 1 : 2;  // the horizontal axes
+  if (!v.allFinite() || (v[h1] == 0.0 && v[h2] == 0.0)) return R;
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
-  if (std::abs(v.x()) >= std::abs(v.y()))
-    x.x() = v.x() > 0 ? 1.0 : -1.0;
+  if (std::abs(v[h1]) >= std::abs(v[h2]))
+    x[h1] = v[h1] > 0 ? 1.0 : -1.0;
   else
-    x.y() = v.y() > 0 ? 1.0 : -1.0;
-  const Eigen::Vector3d z(0, 0, 1);
+    x[h2] = v[h2] > 0 ? 1.0 : -1.0;
+  const Eigen::Vector3d z = up.vector();
   R.col(0) = x;
   R.col(1) = z.cross(x);
   R.col(2) = z;

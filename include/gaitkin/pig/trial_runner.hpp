@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
+#include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/pig/joint_centres.hpp"
 #include "gaitkin/pig/lower_body.hpp"
 #include "gaitkin/table.hpp"
@@ -66,6 +67,16 @@ inline PigMarkerIndex pig_find_markers(const Trial& trial, const std::string& pr
   return ix;
 }
 
+/// The progression frame of a trial (section 8).
+struct PigProgression {
+  Eigen::Matrix3d R_lab_progression = Eigen::Matrix3d::Constant(
+      std::numeric_limits<double>::quiet_NaN());  ///< columns: forward, left, up
+  Eigen::Vector3d direction =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< the vector snapped
+  bool from_displacement = false;  ///< true: LASI displacement; false: mid-trial pelvis facing
+  LabVertical vertical;            ///< the lab's vertical, its source and its check
+};
+
 /// Copies frame `f` (0-based) of the markers into `mk` (NaN for a marker the trial lacks).
 inline void pig_read_markers(const Trial& trial, const PigMarkerIndex& ix, std::size_t f,
                              PigMarkers& mk) {
@@ -83,10 +94,14 @@ inline void pig_read_markers(const Trial& trial, const PigMarkerIndex& ix, std::
 /// progression frame"): d = LASI at its last valid frame - LASI at its first; if |d| > 800 mm
 /// the direction is d, else the mean of (ASIS midpoint - sacrum) over the frames of a block of
 /// 10 % of the trial (at least 1 frame) centred in it, where all pelvis markers are valid;
-/// then pig_progression_frame(). NaN when LASI is never valid or the block has no valid frame.
+/// then pig_progression_frame() in the lab whose vertical lab_vertical(trial, vertical) decides
+/// (it throws InvalidArgument when the data contradict it). NaN when LASI is never valid or
+/// the block has no valid frame.
 inline PigProgression pig_progression(const Trial& trial, const PigMarkerIndex& ix,
-                                      double threshold_mm = 800.0) {
+                                      double threshold_mm = 800.0,
+                                      const LabVerticalOptions& vertical = {}) {
   PigProgression out;
+  out.vertical = lab_vertical(trial, vertical);
   const std::size_t n = trial.frame_count();
   const auto lasi = [&](std::size_t f) -> Eigen::Vector3d {
     return trial.point(f, static_cast<std::size_t>(ix.index[kLASI]));
@@ -109,7 +124,7 @@ inline PigProgression pig_progression(const Trial& trial, const PigMarkerIndex& 
   if (!w.direction.allFinite()) return out;
   out.direction = w.direction;
   out.from_displacement = w.from_travel;
-  out.R_lab_progression = pig_progression_frame(w.direction);
+  out.R_lab_progression = pig_progression_frame(w.direction, out.vertical.up);
   return out;
 }
 
@@ -119,6 +134,9 @@ struct PigTrialOptions {
   std::string subject_prefix;         ///< e.g. "Test:"; empty: labels with or without prefix
   /// Use this progression frame instead of the trial's own (pig_progression()).
   std::optional<Eigen::Matrix3d> R_lab_progression;
+  /// The lab's vertical as the caller knows it; nullopt: the trial's (Trial::up), else the
+  /// data's (lab_vertical()). Checked against the pelvis and the force plates either way.
+  std::optional<LabAxis> up;
 };
 
 /// What pig_run_trial() returns.
@@ -160,10 +178,15 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
   trial.validate();
   const PigMarkerIndex ix = pig_find_markers(trial, options.subject_prefix, options.foot);
   PigTrialResult result;
-  if (options.R_lab_progression)
+  LabVerticalOptions vertical;
+  vertical.stated = options.up;
+  vertical.prefix = options.subject_prefix;
+  if (options.R_lab_progression) {
+    result.progression.vertical = lab_vertical(trial, vertical);
     result.progression.R_lab_progression = *options.R_lab_progression;
-  else
-    result.progression = pig_progression(trial, ix);
+  } else {
+    result.progression = pig_progression(trial, ix, 800.0, vertical);
+  }
   const std::size_t n = trial.frame_count();
   const std::vector<std::string> names = pig_column_names();
   result.table.names = names;

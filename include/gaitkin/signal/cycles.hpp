@@ -98,11 +98,13 @@ inline std::optional<std::size_t> foot_marker(const Trial& t, Side side, std::st
 }  // namespace detail
 
 /// Spatiotemporal parameters per side and cycle of `trial` with gait `events` (see the file
-/// comment for the definitions). The progression direction is progression_direction()'s;
-/// lengths use the heel markers (ankle where a side has no heel marker).
-inline Spatiotemporal spatiotemporal(const Trial& trial, const std::vector<GaitEvent>& events) {
+/// comment for the definitions). The progression direction is progression_direction()'s
+/// with `options` (its vertical and travel threshold); lengths use the heel markers (ankle
+/// where a side has no heel marker).
+inline Spatiotemporal spatiotemporal(const Trial& trial, const std::vector<GaitEvent>& events,
+                                     const EventDetectionOptions& options = {}) {
   Spatiotemporal out;
-  out.progression = progression_direction(trial).progression;
+  out.progression = progression_direction(trial, options).progression;
   const Eigen::Vector3d d = out.progression;
   const auto lm = detail::foot_marker(trial, Side::Left, out.left_marker);
   const auto rm = detail::foot_marker(trial, Side::Right, out.right_marker);

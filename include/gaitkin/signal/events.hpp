@@ -21,6 +21,7 @@
 
 #include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/error.hpp"
+#include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/side.hpp"
 #include "gaitkin/signal/filter.hpp"
 #include "gaitkin/signal/gap_fill.hpp"
@@ -113,6 +114,9 @@ struct EventDetectionOptions {
   /// progression direction; otherwise (treadmill, walking on the spot) the pelvis's anterior
   /// direction is used.
   double min_travel_mm = 300.0;
+  /// The lab's vertical as the caller knows it; nullopt: the trial's (Trial::up), else the
+  /// data's (lab_vertical()). Checked against the pelvis and the force plates either way.
+  std::optional<LabAxis> up;
 };
 
 /// How detect_gait_events() found its events: markers used and the progression direction.
@@ -120,8 +124,9 @@ struct EventDetectionInfo {
   std::string sacrum;                                     ///< "SACR" or "LPSI+RPSI"
   std::string left_strike_marker, left_off_marker;        ///< e.g. "LHEE" (or "LANK"), "LTOE"
   std::string right_strike_marker, right_off_marker;      ///< e.g. "RHEE" (or "RANK"), "RTOE"
-  Eigen::Vector3d progression = Eigen::Vector3d::Zero();  ///< unit, horizontal (lab XY plane)
+  Eigen::Vector3d progression = Eigen::Vector3d::Zero();  ///< unit, horizontal
   bool from_travel = true;  ///< true: from the sacrum's travel; false: from the pelvis axis
+  LabVertical vertical;     ///< the lab's vertical (progression is perpendicular to it)
 };
 
 /// Events detected by detect_gait_events().
@@ -215,8 +220,12 @@ inline EventDetectionInfo progression_direction(const Trial& trial,
     if (!lasi || !rasi) return nan;
     return 0.5 * (trial.point(f, *lasi) + trial.point(f, *rasi)) - s[f];
   };
+  LabVerticalOptions vertical;
+  vertical.stated = options.up;
+  info.vertical = lab_vertical(trial, vertical);
   TravelDirectionOptions opt;
   opt.min_travel_mm = options.min_travel_mm;
+  opt.up = info.vertical.up.vector();
   const TravelDirection w = travel_direction(
       s.size(), [&](std::size_t f) { return s[f]; }, facing, opt);
   if (!(w.direction.norm() > 0))
@@ -238,7 +247,7 @@ inline EventDetectionInfo progression_direction(const Trial& trial,
 /// marker (older Plug-in-Gait marker sets); the toe marker LTOE/RTOE. d is the horizontal
 /// part of the sacrum's displacement from its first to its last visible frame when it
 /// travels more than `min_travel_mm`, else the mean horizontal direction from the sacrum to
-/// the ASIS midpoint (treadmill). The lab's Z axis is taken as vertical (C3D, Vicon).
+/// the ASIS midpoint (treadmill); horizontal and vertical as lab_vertical() decides them.
 /// The signals are gap-bridged and low-passed as `options` say; an extremum must dominate
 /// +-window_s and exceed min_excursion_mm; its frame is refined by a parabola through three
 /// samples. A side without its toe or heel/ankle marker gets no events of that kind.
