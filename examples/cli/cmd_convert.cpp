@@ -14,7 +14,7 @@ namespace gaitkin::cli {
 namespace {
 
 struct ConvertOptions {
-  std::string in, out;
+  std::string in, out, up;
 };
 
 int run_convert(const ConvertOptions& o) {
@@ -23,7 +23,17 @@ int run_convert(const ConvertOptions& o) {
   std::error_code ec;
   if (in == out || (out != "-" && std::filesystem::equivalent(in, out, ec)))
     throw UsageError("IN and OUT are the same file; gaitkin never overwrites its input");
-  const Trial trial = io::read_trial(in);
+  const io::TrialFormat out_format = io::format_from_path(out);
+  if (!o.up.empty() && out_format != io::TrialFormat::C3d)
+    throw UsageError("--up goes with a .c3d OUT: CSV, TRC and MOT files cannot state the vertical");
+  Trial trial = io::read_trial(in);
+  if (!o.up.empty()) {
+    // Record the stated vertical only once the data agree with it.
+    LabVerticalOptions vertical;
+    vertical.stated = stated_up(o.up);
+    vertical.prefix = marker_prefix(AnglesOptions{}, trial);
+    trial.up = lab_vertical(trial, vertical).up;
+  }
   io::write_trial(trial, out, command_line());
   // TRC holds markers only, MOT joint angles only: say what was left out.
   std::size_t written = trial.point_count();
@@ -50,7 +60,7 @@ Command add_convert(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* sub = add_command(
       app, "convert", "convert a trial between C3D, TRC, CSV (and write MOT)",
-      "gaitkin convert IN OUT",
+      "gaitkin convert IN OUT [--up AXIS]",
       "Converts a trial: IN is .c3d, .trc or .csv (gaitkin's layout or a Vicon Nexus export),\n"
       "OUT is .c3d, .trc, .csv or .mot ('-' writes CSV to standard output). Markers and model\n"
       "outputs (angles, bone points) are all converted; C3D to C3D keeps every parameter group.\n"
@@ -62,6 +72,10 @@ Command add_convert(CLI::App& app) {
       ->required()
       ->type_name("FILE")
       ->check(output_path({"c3d", "trc", "csv", "mot"}, true));
+  add_up(sub, o->up)
+      ->description(
+          "record the lab's vertical in a .c3d OUT (POINT:Y_SCREEN), once the pelvis and the\n"
+          "force plates agree with it (a contradiction is an error)");
   return {sub, [o] { return run_convert(*o); }};
 }
 

@@ -84,6 +84,13 @@ check "--up W is a usage error" '[ $rc -eq 2 ] && grep -q "expected one of +X -X
 printf '[lab]\nup = +Z\n' > lab.ini
 "$gk" angles yup.csv --subject "$d/Test.vsk" --config lab.ini --out y5.csv 2>err.txt; rc=$?
 check "[lab] up in --config is --up" '[ $rc -eq 1 ] && grep -q "the data look +Y-up" err.txt'
+"$gk" convert yup.csv yup.c3d --up +Y 2>err.txt; rc=$?
+"$gk" info yup.c3d > info.txt
+check "convert --up +Y records the vertical in the C3D, and info reads it back" '[ $rc -eq 0 ] && grep -q "vertical    +Y (file; pelvis up axis" info.txt'
+"$gk" convert yup.csv yup_z.c3d --up +Z 2>err.txt; rc=$?
+check "convert --up +Z of the Y-up data is refused, nothing written" '[ $rc -eq 1 ] && grep -q "the data look +Y-up" err.txt && [ ! -e yup_z.c3d ]'
+"$gk" convert yup.csv yup2.csv --up +Y 2>err.txt; rc=$?
+check "convert --up to a CSV is a usage error (CSV cannot state it)" '[ $rc -eq 2 ] && grep -q "cannot state the vertical" err.txt'
 "$gk" info yup.csv > info.txt
 check "gaitkin info shows the vertical it infers" 'grep -q "vertical    +Y (inferred; pelvis up axis" info.txt'
 "$gk" info "$d/Movement_trial.c3d" > info.txt
