@@ -70,7 +70,7 @@ void set_counters(benchmark::State& state, std::size_t frames, long iterations) 
 void solve_case(benchmark::State& state, const Case& c, const gom::BatchOptions& opt) {
   long iterations = 0;
   for (auto _ : state) {
-    const gom::TrialResult r = gom::solve_frames(c.model, c.markers.data(), c.frames, opt);
+    const gom::TrialResult r = gom::solve_frames(c.model, c.markers, opt);
     iterations += r.total_iterations();
     benchmark::DoNotOptimize(r.q.data());
   }
@@ -334,10 +334,9 @@ void BM_ratio_noisy(benchmark::State& state) {
   double t_fast = 0.0, t_ceres = 0.0;
   for (auto _ : state) {
     const double t0 = thread_cpu_seconds();
-    benchmark::DoNotOptimize(gom::solve_frames(c.model, c.markers.data(), c.frames, fast).q.data());
+    benchmark::DoNotOptimize(gom::solve_frames(c.model, c.markers, fast).q.data());
     const double t1 = thread_cpu_seconds();
-    benchmark::DoNotOptimize(
-        gom::solve_frames(c.model, c.markers.data(), c.frames, ceres).q.data());
+    benchmark::DoNotOptimize(gom::solve_frames(c.model, c.markers, ceres).q.data());
     const double t2 = thread_cpu_seconds();
     t_fast += t1 - t0;
     t_ceres += t2 - t1;

@@ -370,7 +370,7 @@ TEST_CASE("on a noise-free trial made in double precision GOM recovers it to 1e-
   const std::vector<double> m = markers_of(model, q, frames);
   gom::BatchOptions opt;
   opt.solver = tight();
-  const gom::TrialResult r = gom::solve_frames(model, m.data(), frames, opt);
+  const gom::TrialResult r = gom::solve_frames(model, m, opt);
   double worst_angle = 0.0, worst_mm = 0.0;
   for (std::size_t f = 0; f < frames; ++f) {
     REQUIRE(r.frames[f].status == gom::SolveStatus::Converged);
@@ -444,7 +444,7 @@ TEST_CASE("the analytic solver and the straightforward Ceres path reach the same
   const std::vector<double> m = gom::trial_markers(model, trial);
   gom::BatchOptions opt;
   opt.solver = tight();
-  const gom::TrialResult ref = gom::solve_frames(model, m.data(), trial.frame_count(), opt);
+  const gom::TrialResult ref = gom::solve_frames(model, m, opt);
   gom::Data d(model);
   gom::CeresOptions co;
   co.solver = tight();
@@ -498,7 +498,7 @@ TEST_CASE("NaN markers drop their residuals; the rest still recover the truth", 
   }
   gom::BatchOptions opt;
   opt.solver = tight();
-  const gom::TrialResult r = gom::solve_frames(model, m.data(), frames, opt);
+  const gom::TrialResult r = gom::solve_frames(model, m, opt);
   double worst = 0.0;
   for (std::size_t f = 0; f < frames; ++f) {
     REQUIRE(r.frames[f].status == gom::SolveStatus::Converged);
@@ -528,7 +528,7 @@ TEST_CASE("too few markers: NaN coordinates and poses, status, and the next fram
   opt.solver = tight();
   for (gom::Method method : {gom::Method::Analytic, gom::Method::Ceres}) {
     opt.method = method;
-    const gom::TrialResult r = gom::solve_frames(model, m.data(), frames, opt);
+    const gom::TrialResult r = gom::solve_frames(model, m, opt);
     for (std::size_t f : {5, 6, 7}) {
       CAPTURE(f);
       CHECK(r.frames[f].status == gom::SolveStatus::TooFewMarkers);
@@ -546,6 +546,18 @@ TEST_CASE("too few markers: NaN coordinates and poses, status, and the next fram
 }
 
 // ---- batch ---------------------------------------------------------------------------
+
+TEST_CASE("solve_frames refuses markers that are not whole frames of the model's markers",
+          "[gom][batch]") {
+  // It once took a raw pointer and a frame count, and read past the end of a short buffer.
+  const gom::Model model = gom::lower_body_model(JointType::Hinge, JointType::Universal);
+  const std::size_t per_frame = 3 * model.marker_count();
+  CHECK_THROWS_WITH(gom::solve_frames(model, std::vector<double>(2 * per_frame - 1, 0.0)),
+                    Catch::Contains("a multiple of " + std::to_string(per_frame)));
+  const gom::TrialResult none = gom::solve_frames(model, std::vector<double>());
+  CHECK(none.frame_count == 0);
+  CHECK(none.q.empty());
+}
 
 TEST_CASE("batch results are bit-identical for 1 and 2 threads", "[gom][threads]") {
   const gom::Model model = io::read_model_json(kDir + "noisy/model.json");

@@ -189,12 +189,14 @@ TEST_CASE("global optimisation on Movement_trial: constrained, optimal, close to
   tight.solver.gradient_tolerance = 1e-12;
   tight.solver.max_iterations = 200;
   const std::size_t frames = 60;
-  const std::vector<double> markers = trial_markers(m.model, trial);
+  const std::vector<double> all = trial_markers(m.model, trial);
+  const std::vector<double> markers(
+      all.begin(), all.begin() + static_cast<long>(frames * 3 * m.model.marker_count()));
   const std::vector<double> q0_head(q0.begin(),
                                     q0.begin() + static_cast<long>(frames) * m.model.dof_count());
-  const TrialResult a = solve_frames(m.model, markers.data(), frames, tight, q0_head);
+  const TrialResult a = solve_frames(m.model, markers, tight, q0_head);
   tight.method = Method::Ceres;
-  const TrialResult c = solve_frames(m.model, markers.data(), frames, tight, q0_head);
+  const TrialResult c = solve_frames(m.model, markers, tight, q0_head);
   double worst = 0;
   for (std::size_t k = 0; k < frames * a.dof_count; ++k)
     worst = std::max(worst, std::abs(a.q[k] - c.q[k]) *
@@ -289,7 +291,7 @@ TEST_CASE("a trial generated from the calibrated model is recovered exactly",
     tight.solver.parameter_tolerance = 1e-14;
     tight.solver.gradient_tolerance = 1e-14;
     tight.solver.max_iterations = 200;
-    const TrialResult r = solve_frames(m.model, markers.data(), n, tight);  // baseline cold start
+    const TrialResult r = solve_frames(m.model, markers, tight);  // baseline cold start
     for (std::size_t k = 0; k < n * dofs; ++k) {
       INFO("knee " << to_string(knee) << " coordinate " << r.coordinate_names[k % dofs]);
       REQUIRE(std::isfinite(qtrue[k]));

@@ -627,7 +627,7 @@ TEST_CASE("MOT: written header, nan, and a write-read round trip", "[io][mot]") 
   REQUIRE(back.table.row_count() == 4);
   const std::size_t hip = t.index_of("LHipAngles");
   for (std::size_t f = 0; f < 4; ++f) {
-    CHECK(back.table.columns[0][f] == t.time_of(f));
+    CHECK(back.table.columns[0][f] == t.time_since_first_frame(f));
     for (int a = 0; a < 3; ++a) {
       const double expected = t.point(f, hip)[a];
       const double got = back.table.columns[1 + static_cast<std::size_t>(a)][f];

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gaitkin/lab_vertical.hpp"
+#include "gaitkin/signal/events.hpp"
 #include "gaitkin/trial.hpp"
 
 using gaitkin::PointKind;
@@ -201,4 +202,19 @@ TEST_CASE("level force plates confirm the vertical's axis for a pelvis tilted pa
   t.up = gaitkin::LabAxis{1, -1};
   CHECK_THROWS_WITH(gaitkin::lab_vertical(t),
                     Catch::Contains("force plate 1") && Catch::Contains("tilted 90"));
+}
+
+TEST_CASE("the two clocks are named apart: tables from the first frame, events from frame 1",
+          "[trial]") {
+  Trial t;
+  t.rate = 120;
+  t.first_frame = 695;  // Movement_trial
+  t.add_point("A", PointKind::Marker, 3);
+  CHECK(t.frame_number(0) == 695);
+  CHECK(t.frame_number(2) == 697);
+  CHECK(t.time_since_first_frame(0) == 0.0);
+  CHECK(t.time_since_first_frame(2) == 2.0 / 120);
+  // The same frame on the C3D EVENT clock: (695 - 1) / 120 s.
+  CHECK(gaitkin::c3d_event_time(t.frame_number(0), t.rate) == Approx(694.0 / 120));
+  CHECK(gaitkin::frame_of_c3d_event_time(694.0 / 120, t.rate) == Approx(695));
 }

@@ -82,7 +82,7 @@ int run_events(const EventsOptions& o) {
     for (const GaitEvent& e : events) {
       const double frame = std::round(e.frame * 1e4) / 1e4;
       os << side_name(e.side) << ',' << event_label(e.type) << ',' << short_decimal(frame, 4) << ','
-         << short_decimal(event_time(frame, trial.rate), 6) << '\n';
+         << short_decimal(c3d_event_time(frame, trial.rate), 6) << '\n';
     }
   });
   return 0;

@@ -75,8 +75,8 @@ struct Table {
 inline Table frame_time_table(const Trial& trial, std::size_t frames) {
   std::vector<double> frame(frames), time(frames);
   for (std::size_t f = 0; f < frames; ++f) {
-    frame[f] = static_cast<double>(trial.first_frame) + static_cast<double>(f);
-    time[f] = trial.time_of(f);
+    frame[f] = trial.frame_number(f);
+    time[f] = trial.time_since_first_frame(f);
   }
   Table t;
   t.add_column("frame", std::move(frame));
@@ -110,7 +110,7 @@ inline Table table_from_trial(const Trial& trial, PointFilter which = PointFilte
   if (leading == FrameColumns::FrameAndTime) table = frame_time_table(trial, frames);
   if (leading == FrameColumns::TimeOnly) {
     std::vector<double> time(frames);
-    for (std::size_t i = 0; i < frames; ++i) time[i] = trial.time_of(i);
+    for (std::size_t i = 0; i < frames; ++i) time[i] = trial.time_since_first_frame(i);
     table.add_column("time", std::move(time));
   }
   static const char* const kAxes[3] = {"_X", "_Y", "_Z"};

@@ -67,8 +67,21 @@ struct Trial {
   std::size_t frame_count() const noexcept {
     return labels.empty() ? 0 : positions.size() / (3 * labels.size());
   }
-  /// Time of frame index `i` (0-based) in seconds from the first frame: i / rate.
-  double time_of(std::size_t i) const noexcept { return static_cast<double>(i) / rate; }
+  /// gaitkin has two clocks, named apart so they are not mixed:
+  /// - the tables' and CSV files' `time` column: seconds since the trial's first frame,
+  ///   time_since_first_frame(i) = i / rate for frame index `i` (0-based);
+  /// - the C3D EVENT clock (Event::time_s): seconds since frame number 1, whatever the first
+  ///   frame is: c3d_event_time(frame_number(i), rate) = (first_frame + i - 1) / rate
+  ///   (signal/events.hpp). Movement_trial starts at frame 695: its first row has time 0 and
+  ///   event-clock time 5.783 s.
+  double time_since_first_frame(std::size_t i) const noexcept {
+    return static_cast<double>(i) / rate;
+  }
+  /// The file's frame number of frame index `i` (0-based): first_frame + i (the tables'
+  /// `frame` column, and the frame numbers of gait events).
+  double frame_number(std::size_t i) const noexcept {
+    return static_cast<double>(first_frame) + static_cast<double>(i);
+  }
 
   /// Position of point `p` in frame index `f` (0-based), writable.
   Eigen::Map<Eigen::Vector3d> point(std::size_t f, std::size_t p) {

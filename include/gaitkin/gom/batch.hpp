@@ -87,15 +87,25 @@ struct TrialResult {
   }
 };
 
-/// Solves `frame_count` frames of markers in model order (`markers_lab`: frames x markers x 3,
-/// row-major, mm, NaN = missing). See the file comment for chunks, warm starts and threads.
+/// Solves every frame of markers in model order (`markers_lab`: frames x markers x 3,
+/// row-major, mm, NaN = missing; the frame count is its size / (3 x markers), e.g.
+/// trial_markers()). See the file comment for chunks, warm starts and threads.
 /// `initial_q` (frames x dofs, row-major, or empty) gives the cold starts: a chunk's first
 /// frame, and the frame after one that could not be solved, start from its row when that row
 /// is finite, else from cold_start() (for the Plug-in-Gait model, pig_gom_initial_q(): the
-/// Plug-in-Gait frames). Throws InvalidArgument when it is neither empty nor frames x dofs.
-inline TrialResult solve_frames(const Model& model, const double* markers_lab,
-                                std::size_t frame_count, const BatchOptions& opt = {},
+/// Plug-in-Gait frames). Throws InvalidArgument when `markers_lab` is not whole frames of the
+/// model's markers, or `initial_q` neither empty nor frames x dofs.
+inline TrialResult solve_frames(const Model& model, const std::vector<double>& markers_lab,
+                                const BatchOptions& opt = {},
                                 const std::vector<double>& initial_q = {}) {
+  const std::size_t per_frame = 3 * model.marker_count();
+  if (per_frame == 0 ? !markers_lab.empty() : markers_lab.size() % per_frame != 0)
+    gaitkin::detail::throw_expected(
+        "solve_frames markers (frames x " + std::to_string(model.marker_count()) +
+            " markers x 3 values)",
+        "a multiple of " + std::to_string(per_frame) + " values", markers_lab.size());
+  const std::size_t frame_count = per_frame == 0 ? 0 : markers_lab.size() / per_frame;
+  const double* const markers = markers_lab.data();
   if (opt.chunk_frames == 0)
     gaitkin::detail::throw_expected("BatchOptions::chunk_frames", "> 0", 0);
   if (opt.threads < 0)
@@ -131,7 +141,7 @@ inline TrialResult solve_frames(const Model& model, const double* markers_lab,
         const std::size_t end = std::min(frame_count, begin + opt.chunk_frames);
         bool warm = false;
         for (std::size_t f = begin; f < end; ++f) {
-          const double* m = markers_lab + f * stride;
+          const double* m = markers + f * stride;
           double* q = r.q.data() + f * r.dof_count;
           const double* q0 = initial_q.empty() ? nullptr : initial_q.data() + f * r.dof_count;
           if (opt.method == Method::Segment)
@@ -209,7 +219,7 @@ inline std::vector<double> trial_markers(const Model& model, const Trial& trial)
 inline TrialResult solve_trial(const Model& model, const Trial& trial, const BatchOptions& opt = {},
                                const std::vector<double>& initial_q = {}) {
   const std::vector<double> m = trial_markers(model, trial);
-  return solve_frames(model, m.data(), trial.frame_count(), opt, initial_q);
+  return solve_frames(model, m, opt, initial_q);
 }
 
 /// The joint coordinates as a table: `frame`, `time` (from `trial`), then one column per

@@ -198,8 +198,8 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
   for (std::size_t f = 0; f < n; ++f) {
     pig_read_markers(trial, ix, f, mk);
     pig_compute_frame(model, data, mk, Rprog, options.foot);
-    col[0][f] = static_cast<double>(trial.first_frame) + static_cast<double>(f);
-    col[1][f] = trial.time_of(f);
+    col[0][f] = trial.frame_number(f);
+    col[1][f] = trial.time_since_first_frame(f);
     pig_store_row(col, f, data.angles_deg, data.centres);
   }
   return result;

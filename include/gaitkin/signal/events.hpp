@@ -45,10 +45,12 @@ inline const char* event_label(GaitEventType t) {
   return t == GaitEventType::FootStrike ? "Foot Strike" : "Foot Off";
 }
 
-/// Time of a frame number in the C3D EVENT convention: (frame - 1) / rate seconds.
-inline double event_time(double frame, double rate) { return (frame - 1.0) / rate; }
+/// Time of a frame number on the C3D EVENT clock: (frame - 1) / rate seconds, frame 1 at 0 s.
+/// Not the tables' `time` column, which starts at the trial's first frame
+/// (Trial::time_since_first_frame()).
+inline double c3d_event_time(double frame, double rate) { return (frame - 1.0) / rate; }
 /// Frame number of a C3D EVENT time: time * rate + 1.
-inline double event_frame(double time_s, double rate) { return time_s * rate + 1.0; }
+inline double frame_of_c3d_event_time(double time_s, double rate) { return time_s * rate + 1.0; }
 
 namespace detail {
 inline void sort_events(std::vector<GaitEvent>& e) {
@@ -69,7 +71,7 @@ inline std::vector<GaitEvent> gait_events_from_trial(const Trial& trial) {
     GaitEvent g;
     g.side = c == "left" ? Side::Left : Side::Right;
     g.type = l == "foot strike" ? GaitEventType::FootStrike : GaitEventType::FootOff;
-    g.frame = event_frame(e.time_s, trial.rate);
+    g.frame = frame_of_c3d_event_time(e.time_s, trial.rate);
     out.push_back(g);
   }
   detail::sort_events(out);
@@ -85,7 +87,7 @@ inline std::vector<Event> trial_events_from(const std::vector<GaitEvent>& events
     Event e;
     e.context = side_name(g.side);
     e.label = event_label(g.type);
-    e.time_s = event_time(g.frame, rate);
+    e.time_s = c3d_event_time(g.frame, rate);
     e.subject = subject;
     e.icon_id = g.type == GaitEventType::FootStrike ? 1 : 2;
     e.description = g.type == GaitEventType::FootStrike ? "The instant the heel strikes the ground"
