@@ -15,7 +15,12 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <vector>
+#if defined(__GLIBC__)
+#include <pthread.h>
+#endif
 
 #include "gaitkin/gom/baseline.hpp"
 #include "gaitkin/gom/batch.hpp"
@@ -577,6 +582,48 @@ TEST_CASE("batch results are bit-identical for 1 and 2 threads", "[gom][threads]
       CHECK(one.pose(f, s).R_lab_seg == two.pose(f, s).R_lab_seg);
   }
 }
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+TEST_CASE("threads the system refuses are skipped: the calling thread solves every frame",
+          "[gom][threads]") {
+  // Before, a std::thread constructor that threw left the threads already made joinable when
+  // the pool was destroyed: std::terminate. Here every new thread asks for a 128 TiB stack (the
+  // whole user address space), so the system refuses each one (glibc's default attributes;
+  // the sanitizers intercept thread creation, hence not under them).
+  const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
+  const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), kFrames);
+  gom::BatchOptions opt;
+  opt.chunk_frames = 16;
+  const gom::TrialResult one = gom::solve_trial(model, trial, opt);
+  pthread_attr_t old_attr, huge;
+  REQUIRE(pthread_getattr_default_np(&old_attr) == 0);
+  REQUIRE(pthread_attr_init(&huge) == 0);
+  REQUIRE(pthread_attr_setstacksize(&huge, std::size_t{1} << 47) == 0);
+  REQUIRE(pthread_setattr_default_np(&huge) == 0);
+  bool refused = false;
+  try {
+    std::thread probe([] {});
+    probe.join();
+  } catch (const std::system_error&) {
+    refused = true;
+  }
+  opt.threads = 4;
+  gom::TrialResult four;
+  bool threw = false;
+  try {
+    four = gom::solve_trial(model, trial, opt);
+  } catch (...) {
+    threw = true;
+  }
+  pthread_setattr_default_np(&old_attr);
+  pthread_attr_destroy(&huge);
+  pthread_attr_destroy(&old_attr);
+  REQUIRE(refused);  // the setup really refuses threads
+  REQUIRE_FALSE(threw);
+  REQUIRE(four.q.size() == one.q.size());
+  CHECK(std::memcmp(one.q.data(), four.q.data(), one.q.size() * sizeof(double)) == 0);
+}
+#endif
 
 TEST_CASE("coordinate_table: <joint>_<coordinate> columns in degrees and mm", "[gom][batch]") {
   const gom::Model model = io::read_model_json(kDir + "clean/model.json");
