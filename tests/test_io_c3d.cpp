@@ -276,17 +276,24 @@ std::size_t find_param(const std::vector<std::uint8_t>& b, const std::string& gr
 
 // ---- the c3d.org sample files -------------------------------------------------------------
 
-TEST_CASE("the float residual word is valid exactly when its 16-bit integer is not negative",
-          "[c3d]") {
+TEST_CASE("the float residual word marks a gap only when it is negative", "[c3d]") {
+  // The C3D specification: the residual word converted to a signed integer, negative =
+  // invalid. A positive value is a measured sample however large: one vendor writes the
+  // residual and camera-mask words as raw bytes, which read as floats such as 1.7e38 (issue
+  // 14: those samples once came out as NaN). Before, values of 32768 and more were gaps.
   using gaitkin::io::detail::c3d_float_residual_valid;
   CHECK(c3d_float_residual_valid(0.0f));
   CHECK(c3d_float_residual_valid(-0.0f));  // sign bit of the float set, integer 0
   CHECK(c3d_float_residual_valid(-0.5f));  // converts to integer 0
   CHECK(c3d_float_residual_valid(769.0f));
   CHECK(c3d_float_residual_valid(32767.0f));
+  CHECK(c3d_float_residual_valid(32768.0f));
+  CHECK(c3d_float_residual_valid(65535.0f));
+  CHECK(c3d_float_residual_valid(1.7e38f));
+  CHECK(c3d_float_residual_valid(std::numeric_limits<float>::infinity()));
   CHECK_FALSE(c3d_float_residual_valid(-1.0f));
-  CHECK_FALSE(c3d_float_residual_valid(32768.0f));  // word 0x8000: bit 15, the sign bit
-  CHECK_FALSE(c3d_float_residual_valid(65535.0f));  // word 0xFFFF = -1
+  CHECK_FALSE(c3d_float_residual_valid(-1.7e38f));
+  CHECK_FALSE(c3d_float_residual_valid(-std::numeric_limits<float>::infinity()));
   CHECK_FALSE(c3d_float_residual_valid(std::numeric_limits<float>::quiet_NaN()));
 }
 
@@ -615,11 +622,10 @@ TEST_CASE("hand-made file: POINT:UNITS m scales markers, never the listed model 
   CHECK(t.point(0, 2) == Eigen::Vector3d(0.5, 0.25, 0.125));
 }
 
-TEST_CASE("hand-made file: float residual words decide validity by their integer sign",
-          "[c3d][hand]") {
+TEST_CASE("hand-made file: float residual words decide validity by their sign", "[c3d][hand]") {
   const float residuals[] = {
-      0.0f, -0.0f, -0.5f, 769.0f, -1.0f, 40000.0f, std::numeric_limits<float>::quiet_NaN()};
-  const bool valid[] = {true, true, true, true, false, false, false};
+      0.0f, -0.0f, -0.5f, 769.0f, -1.0f, 1.7e38f, std::numeric_limits<float>::quiet_NaN()};
+  const bool valid[] = {true, true, true, true, false, true, false};
   for (int proc : {84, 85, 86}) {
     INFO("processor " << proc);
     HandC3d h(proc);
@@ -1020,28 +1026,31 @@ TEST_CASE("corrupt header and parameter section: one FormatError per failure mod
     expect_format_error(patched(0, {3}), "p3.c3d");
   }
   SECTION("unknown processor") { expect_format_error(patched(512 + 3, {99}), "proc.c3d"); }
-  SECTION("zero parameter blocks") { expect_format_error(patched(512 + 2, {0}), "nb0.c3d"); }
+  // The header and the parameters both beyond the data: no source of the count fits the file.
+  SECTION("frame count beyond the data in the header and POINT:FRAMES") {
+    auto b = patched(8, f16(60000));
+    const std::size_t at = find_param(good, "POINT", "FRAMES");
+    std::copy_n(f16(60000).begin(), 2, b.begin() + static_cast<std::ptrdiff_t>(at + 2));
+    const std::string what = expect_format_error(b, "frames.c3d");
+    CHECK(what.find("truncated file?") != std::string::npos);
+  }
+  SECTION("point count beyond the data in the header and POINT:USED") {
+    auto b = patched(2, f16(65535));
+    const std::size_t at = find_param(good, "POINT", "USED");
+    std::copy_n(f16(-1).begin(), 2, b.begin() + static_cast<std::ptrdiff_t>(at + 2));
+    expect_format_error(b, "npts.c3d");
+  }
+  SECTION("data start inside the parameters in the header and POINT:DATA_START") {
+    auto b = patched(16, f16(3));
+    const std::size_t at = find_param(good, "POINT", "DATA_START");
+    std::copy_n(f16(3).begin(), 2, b.begin() + static_cast<std::ptrdiff_t>(at + 2));
+    const std::string what = expect_format_error(b, "ds.c3d");
+    CHECK(what.find("inside the parameter section") != std::string::npos);
+  }
   SECTION("parameter section longer than the file") {
     auto b = patched(512 + 2, {255});
     b.resize(100000);
     expect_format_error(b, "nb255.c3d");
-  }
-  SECTION("data start inside the parameter section") {
-    expect_format_error(patched(16, f16(5)), "ds.c3d");
-  }
-  SECTION("header point count larger than the data") {
-    expect_format_error(patched(2, f16(65535)), "npts.c3d");
-  }
-  SECTION("negative POINT:USED") {
-    const std::size_t at = find_param(good, "POINT", "USED");
-    expect_format_error(patched(at + 2, f16(-5)), "used.c3d");
-  }
-  SECTION("huge frame count") { expect_format_error(patched(8, f16(60000)), "frames.c3d"); }
-  SECTION("last frame before first frame") {
-    expect_format_error(patched(6, f16(500)), "order.c3d");
-  }
-  SECTION("analog values not a multiple of samples per frame") {
-    expect_format_error(patched(4, f16(63)), "analog.c3d");
   }
   SECTION("NaN POINT:SCALE") {
     const std::size_t at = find_param(good, "POINT", "SCALE");
@@ -1080,21 +1089,87 @@ TEST_CASE("corrupt header and parameter section: one FormatError per failure mod
     const std::size_t at = find_param(good, "POINT", "UNITS");
     expect_format_error(patched(at, {3}), "type.c3d");
   }
-  SECTION("negative record offset") {
-    const std::size_t at = find_param(good, "POINT", "UNITS");
-    expect_format_error(patched(at - 2, f16(-40)), "offset.c3d");
-  }
-  SECTION("record offset past the parameter section") {
-    const std::size_t at = find_param(good, "POINT", "UNITS");
-    expect_format_error(patched(at - 2, f16(30000)), "offset2.c3d");
-  }
   SECTION("unknown POINT:UNITS") {
     const std::size_t at = find_param(good, "POINT", "UNITS");  // [4] "mm  "
     expect_format_error(patched(at + 3, {'f', 't'}), "units.c3d");
   }
-  SECTION("ANALOG:USED disagrees with the header") {
+}
+
+TEST_CASE(
+    "header and parameters that disagree are read as the established readers do, with a "
+    "warning",
+    "[c3d][quirks]") {
+  // Each quirk is a byte edit of c3d.org's Eb015pi.c3d (Intel, integer) made from the C3D
+  // specification's layout (header words, parameter records); the file must read exactly as
+  // the unedited one, and a warning must name the quirk. These were refused before issue 14.
+  const auto good = load("c3d-formats/sample_01/Eb015pi.c3d");
+  const Trial ref = read_bytes(good);
+  REQUIRE(ref.warnings.empty());
+  REQUIRE(ref.analog.samples.cols() > 0);
+  auto patched = [&](std::size_t at, std::vector<std::uint8_t> bytes) {
+    auto b = good;
+    std::copy(bytes.begin(), bytes.end(), b.begin() + static_cast<std::ptrdiff_t>(at));
+    return b;
+  };
+  auto f16 = [](int v) {
+    return std::vector<std::uint8_t>{static_cast<std::uint8_t>(v & 0xff),
+                                     static_cast<std::uint8_t>((v >> 8) & 0xff)};
+  };
+  auto reads_as_good = [&](const std::vector<std::uint8_t>& b, const std::string& warning,
+                           int first_frame) {
+    const Trial t = read_bytes(b);
+    CHECK(t.labels == ref.labels);
+    CHECK(t.first_frame == first_frame);
+    CHECK(t.frame_count() == ref.frame_count());
+    CHECK(same_positions(t, ref));
+    CHECK(t.analog.samples == ref.analog.samples);
+    CHECK(t.analog.rate == ref.analog.rate);
+    std::string all;
+    for (const std::string& w : t.warnings) all += w + "\n";
+    INFO("warnings: " << all);
+    CHECK(all.find(warning) != std::string::npos);
+  };
+  const std::uint64_t header_last = good[8] | (good[9] << 8);
+  SECTION("zero parameter blocks") {
+    reads_as_good(patched(512 + 2, {0}), "says 0 blocks", ref.first_frame);
+  }
+  SECTION("a block count smaller than the parameters written") {
+    reads_as_good(patched(512 + 2, {1}), "but its records run on to byte", ref.first_frame);
+  }
+  SECTION("header word 9 inside the parameter section: POINT:DATA_START wins") {
+    reads_as_good(patched(16, f16(5)), "header word 9 says the data start at block 5",
+                  ref.first_frame);
+  }
+  SECTION("header word 2 disagrees with POINT:USED: the parameter wins") {
+    reads_as_good(patched(2, f16(65535)), "header word 2 says 65535 points, POINT:USED says",
+                  ref.first_frame);
+  }
+  SECTION("POINT:USED too large for the file: the header wins") {
+    const std::size_t at = find_param(good, "POINT", "USED");
+    reads_as_good(patched(at + 2, f16(-5)), "POINT:USED says 65531: read", ref.first_frame);
+  }
+  SECTION("header frame range disagrees with POINT:FRAMES: the parameter wins") {
+    reads_as_good(patched(8, f16(60000)), "POINT:FRAMES says " + std::to_string(header_last),
+                  ref.first_frame);
+  }
+  SECTION("header frame range backwards: POINT:FRAMES gives the count") {
+    reads_as_good(patched(6, f16(500)), "are not a range", 500);
+  }
+  SECTION("header word 3 not channels x samples per frame: the parameters win") {
+    reads_as_good(patched(4, f16(63)), "header word 3 says 63 analog values per frame",
+                  ref.first_frame);
+  }
+  SECTION("ANALOG:USED too large for the file: the header wins") {
     const std::size_t at = find_param(good, "ANALOG", "USED");
-    expect_format_error(patched(at + 2, f16(20000)), "aused.c3d");
+    reads_as_good(patched(at + 2, f16(20000)), "ANALOG:USED says 20000 channels", ref.first_frame);
+  }
+  SECTION("a negative record offset: the next record is read where this one ends") {
+    const std::size_t at = find_param(good, "POINT", "UNITS");
+    reads_as_good(patched(at - 2, f16(-40)), "its offset word (-40)", ref.first_frame);
+  }
+  SECTION("a record offset past the parameter section") {
+    const std::size_t at = find_param(good, "POINT", "UNITS");
+    reads_as_good(patched(at - 2, f16(30000)), "its offset word (30000)", ref.first_frame);
   }
 }
 

@@ -60,12 +60,19 @@ struct Trial {
   /// none), or as the caller sets it; nullopt when unknown. lab_vertical() decides and checks
   /// the vertical from this, the user's statement and the data; the C3D writer records it.
   std::optional<LabAxis> up;
+  /// The frame count of a trial without points (an analog-only C3D file: POINT:USED = 0);
+  /// unused once the trial has points, whose positions give the count.
+  std::size_t frames_without_points = 0;
+  /// What the reader tolerated in the source file, one sentence each naming the quirk and
+  /// what was done (a header that disagrees with the parameters, zero samples read as gaps,
+  /// ...); empty for a file that follows its format. `gaitkin info` prints them.
+  std::vector<std::string> warnings;
 
   /// Number of points (markers and model outputs).
   std::size_t point_count() const noexcept { return labels.size(); }
-  /// Number of frames.
+  /// Number of frames: from the positions, or frames_without_points in a trial without points.
   std::size_t frame_count() const noexcept {
-    return labels.empty() ? 0 : positions.size() / (3 * labels.size());
+    return labels.empty() ? frames_without_points : positions.size() / (3 * labels.size());
   }
   /// gaitkin has two clocks, named apart so they are not mixed:
   /// - the tables' and CSV files' `time` column: seconds since the trial's first frame,
@@ -133,12 +140,12 @@ struct Trial {
     throw InvalidArgument("trial has no point called '" + name + "'");
   }
 
-  /// Appends a point filled with NaN in every frame; returns its index. Needs the frame count
-  /// to be known: pass it when the trial has no point yet.
+  /// Appends a point filled with NaN in every frame; returns its index. `frames` must be the
+  /// trial's frame count (which it sets in a trial without points and frames_without_points 0).
   std::size_t add_point(const std::string& label, PointKind kind, std::size_t frames,
                         const std::string& description = {}) {
     const std::size_t old_points = labels.size();
-    if (old_points != 0 && frames != frame_count())
+    if ((old_points != 0 || frames_without_points != 0) && frames != frame_count())
       detail::throw_expected("Trial::add_point frame count", frame_count(), frames);
     std::vector<double> grown(frames * (old_points + 1) * 3,
                               std::numeric_limits<double>::quiet_NaN());
@@ -158,6 +165,8 @@ struct Trial {
     detail::check_size("Trial kinds", labels.size(), kinds.size());
     if (!labels.empty() && positions.size() % (3 * labels.size()) != 0)
       detail::throw_expected("Trial positions size", "a multiple of 3 x points", positions.size());
+    if (labels.empty() && !positions.empty())
+      detail::throw_expected("Trial positions size without points", 0, positions.size());
     if (!(rate > 0.0) || !std::isfinite(rate))
       detail::throw_expected("Trial rate", "a positive finite number", rate);
   }

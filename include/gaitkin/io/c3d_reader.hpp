@@ -94,11 +94,13 @@ inline std::vector<double> c3d_number_list(const ParameterGroup* g, const std::s
   return out;
 }
 
-/// IEEE float residual word: the stored float is a 16-bit signed integer (camera mask in the
-/// high byte, residual in the low byte); the sample is invalid when that integer is negative.
-/// So -0.0 and -0.5 convert to 0 (valid); values of 32768 and more are words with bit 15, the
-/// sign bit, set (invalid); NaN is invalid. Valid exactly when -1 < r < 32768.
-inline bool c3d_float_residual_valid(float r) noexcept { return r > -1.0f && r < 32768.0f; }
+/// The residual word of a float file: the C3D specification converts it to a signed integer
+/// (camera mask in the high byte, residual in the low byte) and marks the sample invalid when
+/// that integer is negative. Only a negative value marks a gap: -0.0 and -0.5 convert to 0
+/// (valid), and so does every positive value, however large (a vendor writes the residual and
+/// mask words as raw bytes, giving floats such as 1.7e38: measured samples). NaN, which is no
+/// number, is invalid. Valid exactly when r > -1.
+inline bool c3d_float_residual_valid(float r) noexcept { return r > -1.0f; }
 
 /// A double as the float a C3D file stores; finite values beyond the float range become
 /// infinities (a plain cast would be undefined behaviour).
@@ -184,6 +186,8 @@ struct C3dLayout {
   bool float_storage = false;
   bool analog_unsigned = false;
   std::vector<double> point_factor;  ///< per point: raw -> output (scale x unit factor)
+  /// per point: 1 when a sample at exactly (0, 0, 0) is read as a gap (markers), else 0
+  std::vector<unsigned char> zero_is_gap;
   std::vector<double> analog_offset, analog_factor;  ///< per channel
 };
 
@@ -191,7 +195,8 @@ struct C3dLayout {
 /// `frames` holds `count` whole frames, the first being frame index `first` of the trial.
 template <C3dProcessor P, bool Float>
 void c3d_convert_frames(const std::uint8_t* frames, std::uint64_t first, std::uint64_t count,
-                        const C3dLayout& L, double* positions, Eigen::MatrixXd& analog) {
+                        const C3dLayout& L, double* positions, Eigen::MatrixXd& analog,
+                        std::uint64_t* zero_samples) {
   using D = C3dData<P>;
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   constexpr std::size_t word = Float ? 4 : 2;
@@ -220,6 +225,11 @@ void c3d_convert_frames(const std::uint8_t* frames, std::uint64_t first, std::ui
           out[0] = out[1] = out[2] = nan;
         }
       }
+      // A marker at exactly the lab origin with a valid residual is a writer's gap.
+      if (out[0] == 0.0 && out[1] == 0.0 && out[2] == 0.0 && L.zero_is_gap[i]) {
+        out[0] = out[1] = out[2] = nan;
+        ++zero_samples[i];
+      }
     }
     for (std::size_t s = 0; s < spf; ++s) {
       const Eigen::Index row = static_cast<Eigen::Index>(f * spf + s);
@@ -235,31 +245,67 @@ void c3d_convert_frames(const std::uint8_t* frames, std::uint64_t first, std::ui
   }
 }
 
-/// Converts `count` whole frames starting at trial frame index `first` into `t`.
+/// Converts `count` whole frames starting at trial frame index `first` into `t`, counting
+/// per point the samples at (0, 0, 0) read as gaps into `zero_samples` (one per point).
 inline void c3d_convert(const std::uint8_t* frames, std::uint64_t first, std::uint64_t count,
-                        const C3dLayout& L, Trial& t) {
+                        const C3dLayout& L, Trial& t, std::uint64_t* zero_samples) {
   double* pos = t.positions.data();
   Eigen::MatrixXd& an = t.analog.samples;
   switch (L.processor) {
     case C3dProcessor::Intel:
       if (L.float_storage)
-        c3d_convert_frames<C3dProcessor::Intel, true>(frames, first, count, L, pos, an);
+        c3d_convert_frames<C3dProcessor::Intel, true>(frames, first, count, L, pos, an,
+                                                      zero_samples);
       else
-        c3d_convert_frames<C3dProcessor::Intel, false>(frames, first, count, L, pos, an);
+        c3d_convert_frames<C3dProcessor::Intel, false>(frames, first, count, L, pos, an,
+                                                       zero_samples);
       break;
     case C3dProcessor::Dec:
       if (L.float_storage)
-        c3d_convert_frames<C3dProcessor::Dec, true>(frames, first, count, L, pos, an);
+        c3d_convert_frames<C3dProcessor::Dec, true>(frames, first, count, L, pos, an, zero_samples);
       else
-        c3d_convert_frames<C3dProcessor::Dec, false>(frames, first, count, L, pos, an);
+        c3d_convert_frames<C3dProcessor::Dec, false>(frames, first, count, L, pos, an,
+                                                     zero_samples);
       break;
     case C3dProcessor::Mips:
       if (L.float_storage)
-        c3d_convert_frames<C3dProcessor::Mips, true>(frames, first, count, L, pos, an);
+        c3d_convert_frames<C3dProcessor::Mips, true>(frames, first, count, L, pos, an,
+                                                     zero_samples);
       else
-        c3d_convert_frames<C3dProcessor::Mips, false>(frames, first, count, L, pos, an);
+        c3d_convert_frames<C3dProcessor::Mips, false>(frames, first, count, L, pos, an,
+                                                      zero_samples);
       break;
   }
+}
+
+/// The furthest the parameter records of a file of `size` bytes may reach: the end of the
+/// section as its header counts it (`blocks` from `parameter_offset`, the section's first
+/// byte), or header word 9's data start when that is further (a block count too small), or,
+/// when neither says more than the section header, the end of the file; the records
+/// themselves say where they end.
+inline std::uint64_t c3d_parameter_walk_end(std::uint64_t parameter_offset, unsigned blocks,
+                                            std::uint64_t header_data_block, std::uint64_t size) {
+  std::uint64_t end = parameter_offset + std::uint64_t{blocks} * 512;
+  const std::uint64_t data_at = header_data_block >= 2 ? (header_data_block - 1) * 512 : 0;
+  if (data_at > end) end = data_at;
+  if (end <= parameter_offset + 4) end = size;
+  return std::min(end, size);
+}
+
+/// Says in `t.warnings` how many marker samples at (0, 0, 0) were read as gaps, per point.
+inline void c3d_report_zero_samples(Trial& t, const std::vector<std::uint64_t>& zero_samples) {
+  std::uint64_t total = 0;
+  std::string which;
+  for (std::size_t i = 0; i < zero_samples.size(); ++i)
+    if (zero_samples[i] > 0) {
+      total += zero_samples[i];
+      which += concat(which.empty() ? "" : ", ", t.labels[i], " ", zero_samples[i]);
+    }
+  if (total > 0)
+    t.warnings.push_back(concat(total,
+                                " marker samples at exactly (0, 0, 0) with a valid residual were "
+                                "read as gaps (a missing sample some writers store as zeros): ",
+                                which));
 }
 
 }  // namespace detail
@@ -290,14 +336,27 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
                             "section pointer?"));
   const C3dDecoder dec{static_cast<C3dProcessor>(proc)};
   const unsigned blocks = data[poff + 2];
-  if (blocks == 0) f.fail(poff + 2, "parameter section of 0 blocks");
-  const std::uint64_t pend = poff + std::uint64_t{blocks} * 512;
-  if (pend > size)
-    f.fail(poff + 2, concat("parameter section of ", blocks, " blocks ends at byte ", pend,
-                            ", past the end of the file (", size, " bytes): truncated file?"));
+  const std::uint64_t declared_end = poff + std::uint64_t{blocks} * 512;
+  const std::uint64_t header_data_block = dec.u16(data + 16);
+  const std::uint64_t walk_end = c3d_parameter_walk_end(poff, blocks, header_data_block, size);
+  auto warn = [&](std::string text) { t.warnings.push_back(std::move(text)); };
 
   std::vector<C3dParameterLocation> where;
-  t.parameters = parse_c3d_parameters(f, poff + 4, pend, dec, &where);
+  C3dParameterWalk walk;
+  t.parameters = parse_c3d_parameters(f, poff + 4, walk_end, dec, &where, &walk);
+  for (std::string& w : walk.warnings) warn(std::move(w));
+  if (blocks == 0)
+    warn(concat("the parameter section header (byte ", poff + 2,
+                ") says 0 blocks: its records were read up to the terminating one (byte ",
+                walk.records_end, ")"));
+  else if (declared_end > size)
+    warn(concat("the parameter section header (byte ", poff + 2, ") says ", blocks,
+                " blocks, which end at byte ", declared_end, ", past the end of the file (", size,
+                " bytes): its records were read up to the terminating one"));
+  else if (walk.records_end > declared_end)
+    warn(concat("the parameter section header (byte ", poff + 2, ") says ", blocks,
+                " blocks (to byte ", declared_end, "), but its records run on to byte ",
+                walk.records_end, ": all were read"));
   const ParameterSet& ps = t.parameters;
   t.up = lab_up_from_parameters(ps);
   const ParameterGroup* point = ps.group("POINT");
@@ -332,49 +391,98 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
   std::uint64_t first = dec.u16(data + 6);
   std::uint64_t last = dec.u16(data + 8);
   const double header_scale = dec.f32(data + 12);
-  const std::uint64_t data_block = dec.u16(data + 16);
   const std::uint64_t header_spf = dec.u16(data + 18);
   const double header_rate = dec.f32(data + 20);
 
   C3dLayout L;
   L.processor = dec.processor;
-  L.points = static_cast<std::size_t>(header_points);
-  if (const auto used = count(point, "USED"); used && *used != header_points)
-    f.fail(2, concat("header word 2 says ", header_points, " points, POINT:USED says ", *used));
 
   const double scale = number(point, "SCALE").value_or(header_scale);
   if (!std::isfinite(scale))
     f.fail(point && point->find("SCALE") ? location(point, "SCALE") : 12,
            concat("POINT:SCALE is ", scale, ", expected a finite number"));
   L.float_storage = scale < 0;
-  if (!L.float_storage && scale == 0 && L.points > 0)
-    f.fail(point && point->find("SCALE") ? location(point, "SCALE") : 12,
-           "POINT:SCALE is 0 with integer storage: every position would read as 0");
 
   t.rate = number(point, "RATE").value_or(header_rate);
   if (!(t.rate > 0) || !std::isfinite(t.rate))
     f.fail(point && point->find("RATE") ? location(point, "RATE") : 20,
            concat("point rate is ", t.rate, ", expected a positive finite number"));
+  const auto analog_rate = number(analog, "RATE");
 
-  if (header_analog > 0) {
+  // ---- the data start: POINT:DATA_START (the specification's rule), else header word 9 ----
+  // Either must lie after the parameter records and inside the file.
+  auto data_start_ok = [&](std::uint64_t block) {
+    return block >= 2 && (block - 1) * 512 >= walk.records_end && (block - 1) * 512 <= size;
+  };
+  const std::optional<std::uint64_t> param_data_block = count(point, "DATA_START");
+  std::uint64_t data_block = header_data_block;
+  if (param_data_block && *param_data_block != header_data_block) {
+    if (data_start_ok(*param_data_block)) {
+      data_block = *param_data_block;
+      warn(concat("header word 9 says the data start at block ", header_data_block,
+                  ", POINT:DATA_START at block ", *param_data_block, ": read from block ",
+                  *param_data_block, " (the parameter)"));
+    } else if (data_start_ok(header_data_block)) {
+      warn(concat("POINT:DATA_START says the data start at block ", *param_data_block,
+                  ", which is not after the parameters and inside the file: read from header "
+                  "word 9's block ",
+                  header_data_block));
+    }
+  }
+  if (data_block < 2)
+    f.fail(16, concat("data section pointer is block ", data_block, ", expected 2 or more"));
+  if (!data_start_ok(data_block))
+    f.fail(16,
+           concat("data section starts at block ", data_block, " (byte ", (data_block - 1) * 512,
+                  "), inside the parameter section (its records run from block ", parameter_block,
+                  " to byte ", walk.records_end, ") or past the end of the file"));
+  L.data_offset = (data_block - 1) * 512;
+
+  // ---- samples per frame and channels: ANALOG:RATE / POINT:RATE when it is a whole number,
+  // else header word 10; channels from ANALOG:USED, else header word 3 / samples per frame.
+  std::uint64_t spf = header_spf;
+  bool ratio_whole = false;
+  if (analog_rate && *analog_rate > 0 && std::isfinite(*analog_rate)) {
+    const double ratio = *analog_rate / t.rate;
+    const double whole = std::round(ratio);
+    ratio_whole = whole >= 1 && whole <= 65535 && std::abs(ratio - whole) <= 1e-6 * ratio;
+    if (ratio_whole && static_cast<std::uint64_t>(whole) != header_spf) {
+      spf = static_cast<std::uint64_t>(whole);
+      if (header_analog > 0 || header_spf > 1)
+        warn(concat("header word 10 says ", header_spf,
+                    " analog samples per frame, ANALOG:RATE / POINT:RATE = ", *analog_rate, " / ",
+                    t.rate, " = ", spf, ": read ", spf));
+    }
+  }
+  // Candidates for the layout: the parameters' values first, the header's as the fallback;
+  // the first combination whose data the file holds wins.
+  struct Analog {
+    std::uint64_t channels, values;
+  };
+  std::vector<Analog> analog_candidates;
+  const std::optional<std::uint64_t> analog_used = count(analog, "USED");
+  if (analog_used && spf > 0) analog_candidates.push_back({*analog_used, *analog_used * spf});
+  if (analog_used && *analog_used == 0) analog_candidates.push_back({0, 0});
+  if (header_spf > 0 && header_analog % header_spf == 0)
+    analog_candidates.push_back({header_analog / header_spf, header_analog});
+  else if (header_analog == 0)
+    analog_candidates.push_back({0, 0});
+  if (analog_candidates.empty()) {
     if (header_spf == 0)
       f.fail(18, concat("header says ", header_analog,
                         " analog values per frame but 0 analog samples per frame"));
-    if (header_analog % header_spf != 0)
-      f.fail(4, concat("header says ", header_analog,
-                       " analog values per frame, not a multiple "
-                       "of the ",
-                       header_spf, " samples per frame"));
-    L.samples_per_frame = static_cast<std::size_t>(header_spf);
-    L.channels = static_cast<std::size_t>(header_analog / header_spf);
+    f.fail(4,
+           concat("header says ", header_analog, " analog values per frame, not a multiple of the ",
+                  header_spf, " samples per frame, and the file has no ANALOG:USED"));
   }
-  if (const auto used = count(analog, "USED"); used && *used != L.channels)
-    f.fail(location(analog, "USED"),
-           concat("ANALOG:USED says ", *used, " channels, the header ", L.channels, " (",
-                  header_analog, " values per frame / ", header_spf, " samples per frame)"));
+  std::vector<std::uint64_t> point_candidates;
+  const std::optional<std::uint64_t> point_used = count(point, "USED");
+  if (point_used) point_candidates.push_back(*point_used);
+  point_candidates.push_back(header_points);
 
-  // Frames: the header words are 16-bit; TRIAL:ACTUAL_START_FIELD / END_FIELD hold the full
-  // 32-bit numbers as (low word, high word) for trials of more than 65535 frames.
+  // Frames: TRIAL:ACTUAL_START_FIELD / END_FIELD hold 32-bit frame numbers as (low word, high
+  // word) for trials of more than 65535 frames; else the header's range, checked against
+  // POINT:FRAMES (int16 read as unsigned, or float), which wins when the two disagree.
   const ParameterGroup* trial_group = ps.group("TRIAL");
   auto field = [&](const char* name) -> std::optional<std::uint64_t> {
     const Parameter* p = trial_group ? trial_group->find(name) : nullptr;
@@ -385,33 +493,95 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
   };
   const auto trial_first = field("ACTUAL_START_FIELD");
   const auto trial_last = field("ACTUAL_END_FIELD");
-  if (trial_first && trial_last) {
+  const bool from_trial = trial_first && trial_last;
+  if (from_trial) {
     first = *trial_first;
     last = *trial_last;
   }
-  if (last + 1 < first) f.fail(8, concat("last frame ", last, " is before first frame ", first));
   if (first > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
     f.fail(6, concat("first frame ", first, " is out of range"));
-  L.frames = last + 1 - first;
-  t.first_frame = static_cast<int>(first);
-
-  if (data_block < 2)
-    f.fail(16, concat("data section pointer is block ", data_block, ", expected 2 or more"));
-  L.data_offset = (data_block - 1) * 512;
-  if (L.data_offset < pend)
-    f.fail(16, concat("data section starts at block ", data_block,
-                      ", inside the parameter section (blocks ", parameter_block, " to ",
-                      parameter_block + blocks - 1, ")"));
-  const std::uint64_t word = L.float_storage ? 4 : 2;
-  L.frame_bytes = (std::uint64_t{L.points} * 4 + header_analog) * word;
-  if (L.frames > 0 && L.frame_bytes > 0) {
-    const std::uint64_t available = L.data_offset < size ? size - L.data_offset : 0;
-    if (available / L.frame_bytes < L.frames)
-      f.fail(L.data_offset + (available / L.frame_bytes) * L.frame_bytes,
-             concat("data section ends inside frame ", available / L.frame_bytes + 1, " of ",
-                    L.frames, " (", L.frame_bytes, " bytes per frame, the file has ", size,
-                    " bytes): truncated file?"));
+  std::vector<std::uint64_t> frame_candidates;
+  std::optional<std::uint64_t> param_frames;
+  if (!from_trial) {
+    if (const Parameter* pf = point ? point->find("FRAMES") : nullptr;
+        pf && pf->type != ParameterType::Char && !pf->numbers.empty()) {
+      double v = pf->numbers[0];
+      if (pf->type == ParameterType::Int16 && v < 0) v += 65536.0;
+      const bool int_stored = pf->type != ParameterType::Float;
+      if (v >= 0 && v < 4294967296.0 && v == std::floor(v) && !(int_stored && v == 65535))
+        param_frames = static_cast<std::uint64_t>(v);
+    }
+    if (param_frames) frame_candidates.push_back(*param_frames);
   }
+  if (last + 1 >= first) frame_candidates.push_back(last + 1 - first);
+  if (frame_candidates.empty())
+    f.fail(8, concat("last frame ", last, " is before first frame ", first,
+                     " and POINT:FRAMES gives no frame count"));
+
+  const std::uint64_t word = L.float_storage ? 4 : 2;
+  const std::uint64_t available = L.data_offset < size ? size - L.data_offset : 0;
+  auto fits = [&](std::uint64_t points, std::uint64_t values, std::uint64_t frames) {
+    const std::uint64_t bytes = (points * 4 + values) * word;
+    return frames == 0 || bytes == 0 || available / bytes >= frames;
+  };
+  std::uint64_t points = point_candidates.front(), frames = frame_candidates.front();
+  Analog an = analog_candidates.front();
+  [&] {
+    for (std::uint64_t p : point_candidates)
+      for (const Analog& a : analog_candidates)
+        for (std::uint64_t n : frame_candidates)
+          if (fits(p, a.values, n)) {
+            points = p;
+            an = a;
+            frames = n;
+            return;
+          }
+  }();
+  if (point_used && *point_used != header_points)
+    warn(concat("header word 2 says ", header_points, " points, POINT:USED says ", *point_used,
+                ": read ", points,
+                points == *point_used
+                    ? " (the parameter)"
+                    : " (the header; the file is too short for the parameter's)"));
+  if (an.values != header_analog)
+    warn(concat("header word 3 says ", header_analog,
+                " analog values per frame, ANALOG:USED x samples per frame = ",
+                analog_used ? *analog_used : 0, " x ", spf, " = ",
+                analog_used ? *analog_used * spf : 0, ": read ", an.channels, " channels of ",
+                an.channels == 0 ? 0 : an.values / an.channels, " samples"));
+  else if (analog_used && an.channels != *analog_used)
+    warn(concat(
+        "ANALOG:USED says ", *analog_used, " channels, the header ", an.channels, " (",
+        header_analog, " values per frame / ", spf,
+        " samples per frame): read the header's (the file is too short for the parameter's)"));
+  if (param_frames && last + 1 < first)
+    warn(concat("the header's frames ", first, " to ", last,
+                " are not a range: read POINT:FRAMES's ", frames, " frames from frame ", first));
+  if (param_frames && frame_candidates.size() > 1 && frame_candidates[0] != frame_candidates[1])
+    warn(concat("the header's frames ", first, " to ", last, " make ", last + 1 - first,
+                " frames, POINT:FRAMES says ", *param_frames, ": read ", frames,
+                frames == *param_frames
+                    ? " (the parameter)"
+                    : " (the header; the file is too short for the parameter's)"));
+  if (!ratio_whole && analog_rate && an.channels > 0)
+    warn(concat("ANALOG:RATE (", *analog_rate, " Hz) is not a whole multiple of POINT:RATE (",
+                t.rate, " Hz): read ", an.values / an.channels,
+                " samples per frame (header word 10), analog rate kept at ", *analog_rate, " Hz"));
+  L.points = static_cast<std::size_t>(points);
+  L.channels = static_cast<std::size_t>(an.channels);
+  L.samples_per_frame = an.channels == 0 ? 0 : static_cast<std::size_t>(an.values / an.channels);
+  L.frames = frames;
+  t.first_frame = static_cast<int>(first);
+  if (!L.float_storage && scale == 0 && L.points > 0)
+    f.fail(point && point->find("SCALE") ? location(point, "SCALE") : 12,
+           "POINT:SCALE is 0 with integer storage: every position would read as 0");
+  L.frame_bytes = (std::uint64_t{L.points} * 4 + an.values) * word;
+  if (L.frames > 0 && L.frame_bytes > 0 && available / L.frame_bytes < L.frames)
+    f.fail(L.data_offset + (available / L.frame_bytes) * L.frame_bytes,
+           concat("data section ends inside frame ", available / L.frame_bytes + 1, " of ",
+                  L.frames, " (", L.frame_bytes, " bytes per frame, the file has ", size,
+                  " bytes): truncated file?"));
+  if (L.points == 0) t.frames_without_points = static_cast<std::size_t>(L.frames);
 
   // ---- point labels, kinds, units ---------------------------------------------------------
   std::vector<std::string> labels = c3d_string_list(point, "LABELS");
@@ -449,9 +619,12 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
     f.fail(location(point, "UNITS"), concat("POINT:UNITS '", t.source_units,
                                             "' is not a length unit gaitkin knows (mm, cm, m)"));
   L.point_factor.resize(L.points);
-  for (std::size_t i = 0; i < L.points; ++i)
+  L.zero_is_gap.resize(L.points);
+  for (std::size_t i = 0; i < L.points; ++i) {
     L.point_factor[i] =
         (L.float_storage ? 1.0 : scale) * (t.kinds[i] == PointKind::Marker ? unit_factor : 1.0);
+    L.zero_is_gap[i] = t.kinds[i] == PointKind::Marker;
+  }
 
   // ---- analog -----------------------------------------------------------------------------
   t.analog.labels = c3d_string_list(analog, "LABELS");
@@ -552,8 +725,10 @@ inline Trial read_c3d_bytes(const std::uint8_t* data, std::size_t size,
   const detail::C3dBytes f(data, size, name_for_errors);
   Trial t;
   const detail::C3dLayout L = detail::c3d_read_head(f, size, t);
+  std::vector<std::uint64_t> zero_samples(L.points, 0);
   if (L.frames > 0 && L.frame_bytes > 0)
-    detail::c3d_convert(data + L.data_offset, 0, L.frames, L, t);
+    detail::c3d_convert(data + L.data_offset, 0, L.frames, L, t, zero_samples.data());
+  detail::c3d_report_zero_samples(t, zero_samples);
   return t;
 }
 
@@ -603,11 +778,18 @@ inline Trial read_c3d(const std::string& path) {
   if (head.size() == 512 && head[0] >= 2) {
     const std::uint64_t poff = (std::uint64_t{head[0]} - 1) * 512;
     grow(poff + 4);
-    if (head.size() == poff + 4) grow(poff + std::uint64_t{head[poff + 2]} * 512);
+    if (head.size() == poff + 4) {
+      // Header word 9 in the processor's byte order (MIPS: big-endian).
+      const std::uint64_t data_block =
+          head[poff + 3] == 86 ? (std::uint64_t{head[16]} << 8) | head[17]
+                               : std::uint64_t{head[16]} | (std::uint64_t{head[17]} << 8);
+      grow(detail::c3d_parameter_walk_end(poff, head[poff + 2], data_block, size));
+    }
   }
   Trial t;
   const detail::C3dLayout L =
       detail::c3d_read_head(detail::C3dBytes(head.data(), head.size(), path), size, t);
+  std::vector<std::uint64_t> zero_samples(L.points, 0);
   if (L.frames == 0 || L.frame_bytes == 0) return t;
   const std::uint64_t per_chunk = std::max<std::uint64_t>(1, (256u << 10) / L.frame_bytes);
   std::vector<std::uint8_t>& chunk = scratch.chunk;
@@ -615,8 +797,9 @@ inline Trial read_c3d(const std::string& path) {
   for (std::uint64_t first = 0; first < L.frames; first += per_chunk) {
     const std::uint64_t n = std::min(per_chunk, L.frames - first);
     read_at(L.data_offset + first * L.frame_bytes, chunk.data(), n * L.frame_bytes);
-    detail::c3d_convert(chunk.data(), first, n, L, t);
+    detail::c3d_convert(chunk.data(), first, n, L, t, zero_samples.data());
   }
+  detail::c3d_report_zero_samples(t, zero_samples);
   return t;
 }
 

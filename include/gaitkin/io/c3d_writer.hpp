@@ -164,9 +164,15 @@ inline ParameterGroup& c3d_group(ParameterSet& ps, const std::string& name,
 
 }  // namespace detail
 
-/// Encodes a trial as the bytes of a C3D file (what write_c3d() writes). Throws
-/// InvalidArgument when the trial cannot be stored (inconsistent sizes, an analog rate that is
-/// not a whole multiple of the point rate, more than 65535 points, strings over 255 chars ...).
+/// Encodes a trial as the bytes of a C3D file (what write_c3d() writes). The analog samples
+/// per frame (header word 10) are the analog rows / the frame count, and ANALOG:RATE is the
+/// trial's analog rate as it is: for a source whose analog rate is not a whole multiple of its
+/// point rate (1000 Hz analog with 60 Hz points, from one vendor) the file keeps the source's
+/// samples and rate, and reads back the same (with the reader's warning); for a trial without
+/// frames or points the samples per frame are analog rate / point rate, which must then be a
+/// whole number. Throws InvalidArgument when the trial cannot be stored (inconsistent sizes,
+/// analog rows that are no whole number per frame, more than 65535 points, strings over 255
+/// chars ...).
 inline std::string write_c3d_bytes(const Trial& trial, const C3dWriteOptions& options = {}) {
   using namespace detail;
   trial.validate();
@@ -178,15 +184,24 @@ inline std::string write_c3d_bytes(const Trial& trial, const C3dWriteOptions& op
     if (!(trial.analog.rate > 0) || !std::isfinite(trial.analog.rate))
       throw_expected("C3D analog rate", "a positive finite number", trial.analog.rate);
     const double ratio = trial.analog.rate / trial.rate;
-    if (!(ratio >= 0.5 && ratio <= 65535.0))
-      throw_expected("C3D analog rate / point rate", "a whole number from 1 to 65535", ratio);
-    spf = static_cast<std::size_t>(std::llround(ratio));
-    if (spf == 0 || std::abs(ratio - static_cast<double>(spf)) > 1e-9 * ratio)
-      throw_expected("C3D analog rate / point rate", "a whole number", ratio);
     const auto rows = static_cast<std::size_t>(trial.analog.samples.rows());
-    if (points == 0) frames = rows / spf;
-    if (rows != frames * spf)
-      throw_expected("C3D analog sample count (frames x samples per frame)", frames * spf, rows);
+    if (frames > 0) {
+      spf = rows / frames;
+      if (spf == 0 || rows != frames * spf)
+        throw_expected("C3D analog sample count", "a whole number of samples per frame (" +
+                           std::to_string(frames) + " frames)",
+                       rows);
+    } else {
+      if (!(ratio >= 0.5 && ratio <= 65535.0))
+        throw_expected("C3D analog rate / point rate", "a whole number from 1 to 65535", ratio);
+      spf = static_cast<std::size_t>(std::llround(ratio));
+      if (spf == 0 || std::abs(ratio - static_cast<double>(spf)) > 1e-9 * ratio)
+        throw_expected("C3D analog rate / point rate (a trial without frames)", "a whole number",
+                       ratio);
+      if (points == 0) frames = rows / spf;
+      if (rows != frames * spf)
+        throw_expected("C3D analog sample count (frames x samples per frame)", frames * spf, rows);
+    }
     if (!trial.analog.labels.empty())
       check_size("C3D analog labels", static_cast<std::size_t>(channels),
                  trial.analog.labels.size());

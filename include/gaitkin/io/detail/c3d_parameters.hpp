@@ -42,13 +42,24 @@ struct C3dParameterLocation {
   std::uint64_t data_offset = 0;
 };
 
-/// Parses the parameter records between `begin` (just after the 4-byte section header) and
-/// `end` (the end of the section as its header states it). Throws FormatError naming the
-/// offset of the first record or field that is not valid. `locations`, if given, receives the
-/// data offset of every parameter.
+/// How the walk through the parameter records went.
+struct C3dParameterWalk {
+  std::uint64_t records_end = 0;      ///< the byte after the last record read
+  std::vector<std::string> warnings;  ///< the offset words that had to be ignored
+};
+
+/// Parses the parameter records from `begin` (just after the 4-byte section header), record by
+/// record, until the terminating record (name length 0, or a record whose offset word is 0),
+/// never past `end` (the furthest the section may reach: see c3d_parameter_walk_end()). An
+/// offset word pointing outside [the record's end, `end`] is ignored and the next record read
+/// where this one ends, with a warning (some writers store it in the wrong byte order, and
+/// c3d.org ships such a file as a test that readers recover), as BTK and C3D.jl do. Throws
+/// FormatError naming the offset of the first record or field that is not valid. `locations`,
+/// if given, receives the data offset of every parameter; `walk` where the records ended.
 inline ParameterSet parse_c3d_parameters(const C3dBytes& f, std::uint64_t begin, std::uint64_t end,
                                          const C3dDecoder& dec,
-                                         std::vector<C3dParameterLocation>* locations = nullptr) {
+                                         std::vector<C3dParameterLocation>* locations = nullptr,
+                                         C3dParameterWalk* walk = nullptr) {
   struct PendingParameter {
     int group_id;
     Parameter parameter;
@@ -64,6 +75,7 @@ inline ParameterSet parse_c3d_parameters(const C3dBytes& f, std::uint64_t begin,
   };
 
   std::uint64_t pos = begin;
+  std::uint64_t records_end = begin;
   while (pos + 2 <= end) {
     const std::uint64_t record = pos;
     const int name_length = f.i8(pos, "parameter record name length");
@@ -157,24 +169,27 @@ inline ParameterSet parse_c3d_parameters(const C3dBytes& f, std::uint64_t begin,
       record_end = desc_at + 1 + desc_length;
       pending.push_back({id, std::move(p)});
     }
+    records_end = record_end;
 
     if (pointer == 0) break;  // the last record
     std::uint64_t next = 0;
     if (pointer > 0) next = pointer_at + static_cast<std::uint64_t>(pointer);
     if (pointer < 0 || next < record_end || next > end) {
-      // Some SGI files (c3d.org's sample_02 sgi_*.c3d) hold one offset word in Intel order;
-      // accept it only when the swapped value is exactly this record's own length.
+      // Some SGI files (c3d.org's sample_02 sgi_*.c3d) hold one offset word in Intel order:
+      // that is silent when the swapped value is exactly this record's own length.
       const std::uint64_t swapped = static_cast<std::uint64_t>(
           (pointer_bytes[dec.big_endian() ? 1 : 0] << 8) | pointer_bytes[dec.big_endian() ? 0 : 1]);
-      if (pointer_at + swapped != record_end)
-        f.fail(pointer_at,
-               detail::concat("parameter record at byte ", record, ": offset word ", pointer,
-                              " points to byte ", pointer < 0 ? 0 : next,
-                              ", outside the parameter section [", record_end, ", ", end, "]"));
+      if (pointer_at + swapped != record_end && walk)
+        walk->warnings.push_back(detail::concat(
+            "parameter record at byte ", record, ": its offset word (", pointer,
+            ") points to byte ", pointer < 0 ? 0 : next, ", outside the parameter section [",
+            record_end, ", ", end, "]; the next record was read where this one ends (byte ",
+            record_end, ")"));
       next = record_end;
     }
     pos = next;
   }
+  if (walk) walk->records_end = records_end;
 
   // Attach parameters to their groups, in file order; a parameter whose group record is
   // missing gets a placeholder group so nothing is dropped.
