@@ -372,10 +372,185 @@ TEST_CASE("gaitkin CSV: the written layout", "[io][csv]") {
   }
   std::cout.rdbuf(old);
   CHECK(captured.str() == out.str());
-  // Labels equal without their subject prefix cannot share a column name.
+  // Labels equal without their subject prefix keep their prefixes (see the next cases).
   t.add_point("Other:LASI", PointKind::Marker, 2);
-  std::ostringstream clash;
-  CHECK_THROWS_AS(gaitkin::io::write_csv(clash, t), gaitkin::InvalidArgument);
+  std::ostringstream two;
+  gaitkin::io::write_csv(two, t);
+  CHECK(two.str().rfind("frame,time,Sub:LASI_X,Sub:LASI_Y,Sub:LASI_Z,Other:LASI_X,", 0) == 0);
+}
+
+// ---- duplicate and empty labels -------------------------------------------------------------
+
+namespace {
+
+// The quirks of issue 14 item 5 in one trial: a label repeated (three RANK), two subjects
+// sharing a name (PersonA:PELV, PersonB:PELV), an empty and a blank label, and real labels
+// (RANK_2, POINT5) equal to names the renaming would generate. Point p (0-based) in frame f is
+// at (100 (p + 1) + f, -10 (p + 1), p + 1 + 0.5 f).
+Trial quirky_trial() {
+  Trial t;
+  t.rate = 100;
+  t.first_frame = 1;
+  for (const char* label :
+       {"RANK", "PersonA:PELV", "RANK", "PersonB:PELV", "", "RANK_2", "  ", "POINT5", "RANK"})
+    t.add_point(label, PointKind::Marker, 2);
+  for (std::size_t f = 0; f < 2; ++f)
+    for (std::size_t p = 0; p < t.point_count(); ++p) {
+      const double k = static_cast<double>(p + 1);
+      t.point(f, p) = Eigen::Vector3d(100 * k + static_cast<double>(f), -10 * k,
+                                      k + 0.5 * static_cast<double>(f));
+    }
+  return t;
+}
+
+// The names the documented rule gives quirky_trial(), worked out by hand (docs/io.md).
+const std::vector<std::string> kQuirkyNames = {
+    "RANK",          // the first RANK keeps its name
+    "PersonA:PELV",  // PELV is also PersonB's: the prefix is kept
+    "RANK_3",        // second RANK: RANK_2 is point 6's own label, so _3
+    "PersonB:PELV",
+    "POINT5_2",  // empty label, point 5; POINT5 is point 8's own label
+    "RANK_2",    // a real label, written as it is
+    "POINT7",    // blank label, point 7
+    "POINT5",    // a real label
+    "RANK_4",    // third RANK: _3 is taken by the second
+};
+
+// A trial of one frame with these labels, markers but the last, which is of kind `last`.
+Trial one_frame_trial(const std::vector<std::string>& labels, PointKind last = PointKind::Marker) {
+  Trial t;
+  t.rate = 10;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    t.add_point(labels[i], i + 1 == labels.size() ? last : PointKind::Marker, 1);
+  return t;
+}
+
+std::string csv_header(const std::vector<std::string>& names) {
+  std::string h = "frame,time";
+  for (const std::string& n : names) h += "," + n + "_X," + n + "_Y," + n + "_Z";
+  return h + "\n";
+}
+
+}  // namespace
+
+TEST_CASE("output names: duplicate, multi-subject and empty labels", "[io][csv][labels]") {
+  using gaitkin::PointRenameReason;
+  const Trial t = quirky_trial();
+  const gaitkin::OutputPointNames out = gaitkin::output_point_names(t);
+  CHECK(out.points == std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+  CHECK(out.names == kQuirkyNames);
+  REQUIRE(out.renames.size() == 6);  // every point but RANK, RANK_2 and POINT5
+  const auto& r = out.renames;
+  CHECK(r[0].point == 1);
+  CHECK(r[0].reason == PointRenameReason::SubjectPrefixKept);
+  CHECK(r[0].message() ==
+        "point 2 'PersonA:PELV' written as 'PersonA:PELV' "
+        "(2 labels are 'PELV' without their subject prefix)");
+  CHECK(r[1].point == 2);
+  CHECK(r[1].reason == PointRenameReason::RepeatedLabel);
+  CHECK(r[1].name == "RANK_3");
+  CHECK(r[1].message() ==
+        "point 3 'RANK' written as 'RANK_3' (the label occurs 3 times; 'RANK_2' is taken)");
+  CHECK(r[2].point == 3);
+  CHECK(r[2].reason == PointRenameReason::SubjectPrefixKept);
+  CHECK(r[3].point == 4);
+  CHECK(r[3].reason == PointRenameReason::EmptyLabel);
+  CHECK(r[3].message() == "point 5 '' written as 'POINT5_2' (empty label; 'POINT5' is taken)");
+  CHECK(r[4].point == 6);
+  CHECK(r[4].message() == "point 7 '  ' written as 'POINT7' (empty label)");
+  CHECK(r[5].point == 8);
+  CHECK(r[5].label == "RANK");
+  CHECK(r[5].name == "RANK_4");
+  CHECK(r[5].message() ==
+        "point 9 'RANK' written as 'RANK_4' (the label occurs 3 times; 'RANK_3' is taken)");
+
+  // Two RANK only: the second is RANK_2, in the message's words "twice".
+  const Trial two = one_frame_trial({"Sub:RANK", "Sub:RANK"});
+  const auto names = gaitkin::output_point_names(two);
+  CHECK(names.names == std::vector<std::string>{"RANK", "RANK_2"});
+  REQUIRE(names.renames.size() == 1);
+  CHECK(names.renames[0].message() ==
+        "point 2 'Sub:RANK' written as 'RANK_2' (the label occurs twice)");
+
+  // The rule looks at the points written: a TRC (markers) holding one PELV needs no prefix.
+  const Trial kinds = one_frame_trial({"A:PELV", "B:PELV"}, PointKind::Angle);
+  CHECK(gaitkin::output_point_names(kinds).names == std::vector<std::string>{"A:PELV", "B:PELV"});
+  const auto markers = gaitkin::output_point_names(kinds, gaitkin::PointFilter::Markers);
+  CHECK(markers.points == std::vector<std::size_t>{0});
+  CHECK(markers.names == std::vector<std::string>{"PELV"});
+  CHECK(markers.renames.empty());
+  // A label with a prefix and one without share a name: both are written as they are.
+  const Trial mixed = one_frame_trial({"PELV", "A:PELV"});
+  const auto m = gaitkin::output_point_names(mixed);
+  CHECK(m.names == std::vector<std::string>{"PELV", "A:PELV"});
+  REQUIRE(m.renames.size() == 1);
+  CHECK(m.renames[0].point == 1);
+  // Without duplicates nothing is renamed and the prefixes are dropped, as always.
+  const auto plain = gaitkin::output_point_names(sample_trial(100, 1));
+  CHECK(plain.names == std::vector<std::string>{"LASI", "RASI", "LHipAngles"});
+  CHECK(plain.renames.empty());
+}
+
+TEST_CASE("CSV and TRC: duplicate and empty labels are written renamed and read back",
+          "[io][csv][trc][labels]") {
+  const Trial t = quirky_trial();
+  std::stringstream csv;
+  const auto renames = gaitkin::io::write_csv(csv, t);
+  CHECK(renames.size() == gaitkin::output_point_names(t).renames.size());
+  const std::string text = csv.str();
+  CHECK(text.substr(0, text.find('\n') + 1) == csv_header(kQuirkyNames));
+  CHECK_THAT(text, Contains("\n1,0,100,-10,1,200,-20,2,300,-30,3,"));
+  // Reading back: each column triple is a point named as written (PersonA:PELV_X is the point
+  // PersonA:PELV, RANK_3_X the point RANK_3), values exact.
+  const Trial back = gaitkin::io::read_csv(csv, "quirky.csv");
+  CHECK(back.labels == kQuirkyNames);
+  check_same_positions(t, back);
+  CHECK(back.index_of("PersonA:PELV") == 1);
+  // Written again, nothing moves: the prefixed names are still needed, the others unique.
+  std::ostringstream again;
+  gaitkin::io::write_csv(again, back);
+  CHECK(again.str() == text);
+
+  std::stringstream trc;
+  const auto trc_renames = gaitkin::io::write_trc(trc, t, "q.trc");
+  CHECK(trc_renames.size() == renames.size());
+  std::string names_row = "Frame#\tTime";
+  for (const std::string& n : kQuirkyNames) names_row += "\t" + n + "\t\t";
+  CHECK_THAT(trc.str(), Contains("\n" + names_row + "\n"));
+  const Trial from_trc = gaitkin::io::read_trc(trc, "q.trc");
+  CHECK(from_trc.labels == kQuirkyNames);
+  check_same_positions(t, from_trc);
+
+  // A trial without duplicates: write_csv returns no renames.
+  std::ostringstream plain;
+  CHECK(gaitkin::io::write_csv(plain, sample_trial(100, 1)).empty());
+}
+
+TEST_CASE("C3D: duplicate_labels.c3d (made from the specification) reads as written",
+          "[io][c3d][labels]") {
+  const Trial t = gaitkin::io::read_c3d(data_path("c3d-quirks/duplicate_labels.c3d"));
+  REQUIRE(t.labels == std::vector<std::string>{"RANK", "PersonA:PELV", "RANK", "PersonB:PELV", "",
+                                               "RANK_2", "LASI", "RANK"});
+  REQUIRE(t.frame_count() == 3);
+  // The generator's values: point k (1-based), frame f: (100 k + f, -10 k, k + 0.5 f).
+  for (std::size_t f = 0; f < 3; ++f)
+    for (std::size_t p = 0; p < 8; ++p) {
+      const double k = static_cast<double>(p + 1), ff = static_cast<double>(f);
+      if (p == 2 && f == 1) {
+        CHECK(std::isnan(t.point(f, p).x()));
+        continue;
+      }
+      CHECK(t.point(f, p) == Eigen::Vector3d(100 * k + ff, -10 * k, k + 0.5 * ff));
+    }
+  // Lookups by name take the first in file order.
+  CHECK(t.index_of("RANK") == 0);
+  CHECK(gaitkin::output_point_names(t).names ==
+        std::vector<std::string>{"RANK", "PersonA:PELV", "RANK_3", "PersonB:PELV", "POINT5",
+                                 "RANK_2", "LASI", "RANK_4"});
+  // C3D to C3D keeps the labels as they were, duplicates and the empty one included.
+  const std::string p = std::string(GAITKIN_BINARY_DIR) + "/io_text_duplicate_labels.c3d";
+  gaitkin::io::write_c3d(t, p);
+  CHECK(gaitkin::io::read_c3d(p).labels == t.labels);
 }
 
 TEST_CASE("gaitkin CSV: write then read is exact, gaps kept", "[io][csv]") {

@@ -8,6 +8,9 @@
 /// `frame` is Trial::first_frame + index, `time` is (frame - first frame) / rate in seconds,
 /// then three columns per point named after its label without the subject prefix
 /// ("Test:LASI" -> LASI_X, LASI_Y, LASI_Z), markers in mm, model outputs in their own units.
+/// Duplicate and empty labels are written as output_point_names() renames them
+/// (PersonA:PELV_X, RANK_2_X, POINT5_X); reading takes each triple's name as the label, so
+/// PersonA:PELV_X reads back as the point PersonA:PELV.
 /// Numbers are written in the shortest form that reads back to the same double.
 ///
 /// A generic column table (gaitkin::Table: a header row of names, rows of numbers, empty for
@@ -247,15 +250,22 @@ inline void write_csv(const std::string& path, const Table& table) {
   detail::write_output(path, [&](std::ostream& out) { write_csv(out, table); });
 }
 
-/// Writes `trial` in gaitkin's CSV layout (frame, time, NAME_X, NAME_Y, NAME_Z per point).
-/// Throws InvalidArgument if the trial is invalid or two labels clash without their prefix.
-inline void write_csv(std::ostream& out, const Trial& trial) {
-  write_csv(out, table_from_trial(trial));
+/// Writes `trial` in gaitkin's CSV layout (frame, time, NAME_X, NAME_Y, NAME_Z per point, the
+/// names of output_point_names()); returns the points written under another name than their
+/// label without prefix (duplicate or empty labels). Throws InvalidArgument if the trial is
+/// invalid.
+inline std::vector<PointRename> write_csv(std::ostream& out, const Trial& trial) {
+  OutputPointNames names = output_point_names(trial);
+  write_csv(out, table_from_trial(trial, names));
+  return std::move(names.renames);
 }
 
-/// Writes `trial` in gaitkin's CSV layout to `path` ("-" is stdout), atomically.
-inline void write_csv(const std::string& path, const Trial& trial) {
-  write_csv(path, table_from_trial(trial));
+/// Writes `trial` in gaitkin's CSV layout to `path` ("-" is stdout), atomically; returns the
+/// renamed points as write_csv(std::ostream&, const Trial&) does.
+inline std::vector<PointRename> write_csv(const std::string& path, const Trial& trial) {
+  OutputPointNames names = output_point_names(trial);
+  write_csv(path, table_from_trial(trial, names));
+  return std::move(names.renames);
 }
 
 /// Reads a CSV table from a stream; `source` names it in errors. A Vicon Nexus export is read

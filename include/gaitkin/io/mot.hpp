@@ -204,14 +204,21 @@ inline void write_mot(const std::string& path, const Table& table, bool in_degre
 }
 
 /// Writes the trial's Angle points (degrees) as a .mot: time, then NAME_X, NAME_Y, NAME_Z per
-/// angle, names without their subject prefix.
-inline void write_mot(std::ostream& out, const Trial& trial, const std::string& name) {
-  write_mot(out, table_from_trial(trial, PointFilter::Angles, FrameColumns::TimeOnly), name, true);
+/// angle, names without their subject prefix (duplicate and empty labels renamed by
+/// output_point_names()); returns the angles written under another name.
+inline std::vector<PointRename> write_mot(std::ostream& out, const Trial& trial,
+                                          const std::string& name) {
+  OutputPointNames names = output_point_names(trial, PointFilter::Angles);
+  write_mot(out, table_from_trial(trial, names, FrameColumns::TimeOnly), name, true);
+  return std::move(names.renames);
 }
 
-/// Writes the trial's Angle points as a .mot to `path` ("-" is stdout), atomically.
-inline void write_mot(const std::string& path, const Trial& trial) {
-  write_mot(path, table_from_trial(trial, PointFilter::Angles, FrameColumns::TimeOnly), true);
+/// Writes the trial's Angle points as a .mot to `path` ("-" is stdout), atomically; returns
+/// the renamed angles.
+inline std::vector<PointRename> write_mot(const std::string& path, const Trial& trial) {
+  OutputPointNames names = output_point_names(trial, PointFilter::Angles);
+  write_mot(path, table_from_trial(trial, names, FrameColumns::TimeOnly), true);
+  return std::move(names.renames);
 }
 
 }  // namespace gaitkin::io

@@ -13,7 +13,9 @@
 /// file said) and takes Trial::first_frame from the first Frame#; the Time column is checked
 /// to be a number but not used (times are (frame - first frame) / DataRate). A gap is an
 /// empty cell or NaN. Writing puts the trial's Marker points only, in mm, labels without their
-/// subject prefix, gaps as empty cells, numbers in shortest round-trip form.
+/// subject prefix (duplicate and empty labels renamed by output_point_names(), table.hpp),
+/// gaps as empty cells, numbers in shortest round-trip form. A name is read as the label it
+/// says: PersonA:PELV reads back as the point PersonA:PELV.
 #pragma once
 
 #include <algorithm>
@@ -184,10 +186,13 @@ inline Trial read_trc(const std::string& path) {
   return detail::parse_trc(text, path == "-" ? "<stdin>" : path);
 }
 
-/// Writes the trial's Marker points as a .trc (mm); `file_name` goes on the first line.
-/// Throws InvalidArgument if the trial is invalid or two labels clash without their prefix.
-inline void write_trc(std::ostream& out, const Trial& trial, const std::string& file_name = {}) {
-  const Table table = table_from_trial(trial, PointFilter::Markers, FrameColumns::FrameAndTime);
+/// Writes the trial's Marker points as a .trc (mm), named as output_point_names() of the
+/// markers gives; `file_name` goes on the first line. Returns the markers written under another
+/// name than their label without prefix. Throws InvalidArgument if the trial is invalid.
+inline std::vector<PointRename> write_trc(std::ostream& out, const Trial& trial,
+                                          const std::string& file_name = {}) {
+  OutputPointNames names = output_point_names(trial, PointFilter::Markers);
+  const Table table = table_from_trial(trial, names, FrameColumns::FrameAndTime);
   const std::size_t markers = (table.column_count() - 2) / 3;
   const std::size_t frames = table.row_count();
   const std::string rate = detail::format_number(trial.rate);
@@ -220,12 +225,16 @@ inline void write_trc(std::ostream& out, const Trial& trial, const std::string& 
     line.push_back('\n');
     out << line;
   }
+  return std::move(names.renames);
 }
 
-/// Writes the trial's Marker points as a .trc to `path` ("-" is stdout), atomically.
-inline void write_trc(const std::string& path, const Trial& trial) {
+/// Writes the trial's Marker points as a .trc to `path` ("-" is stdout), atomically; returns
+/// the renamed markers as write_trc(std::ostream&, ...) does.
+inline std::vector<PointRename> write_trc(const std::string& path, const Trial& trial) {
   const std::string name = path == "-" ? std::string() : detail::file_name_of(path);
-  detail::write_output(path, [&](std::ostream& out) { write_trc(out, trial, name); });
+  std::vector<PointRename> renames;
+  detail::write_output(path, [&](std::ostream& out) { renames = write_trc(out, trial, name); });
+  return renames;
 }
 
 }  // namespace gaitkin::io

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/error.hpp"
@@ -52,26 +53,26 @@ inline Trial read_trial(const std::string& path) {
 
 /// Writes a trial in the format of `path` ("-" writes CSV to standard output). Every writer
 /// writes a temporary file and renames it, so a failure leaves an existing file as it was.
-/// `command_line` goes into a C3D's GAITKIN group.
-inline void write_trial(const Trial& trial, const std::string& path,
-                        const std::string& command_line = {}) {
+/// `command_line` goes into a C3D's GAITKIN group. Returns the points a CSV, TRC or MOT file
+/// names otherwise than their label without prefix (duplicate or empty labels,
+/// output_point_names()); a C3D keeps every label as it is (none).
+inline std::vector<PointRename> write_trial(const Trial& trial, const std::string& path,
+                                            const std::string& command_line = {}) {
   switch (format_from_path(path)) {
     case TrialFormat::C3d: {
       C3dWriteOptions o;
       o.command_line = command_line;
       write_c3d(trial, path, o);
-      return;
+      return {};
     }
     case TrialFormat::Trc:
-      write_trc(path, trial);
-      return;
+      return write_trc(path, trial);
     case TrialFormat::Csv:
-      write_csv(path, trial);
-      return;
+      return write_csv(path, trial);
     case TrialFormat::Mot:
-      write_mot(path, trial);
-      return;
+      return write_mot(path, trial);
   }
+  return {};
 }
 
 }  // namespace gaitkin::io
