@@ -30,6 +30,31 @@ check "'-' writes CSV to stdout" 'cmp -s a.csv f.csv'
 "$gk" convert "$mv" g.mot
 check "mot is written" 'grep -q "^endheader" g.mot'
 
+# Duplicate and empty labels (tests/data/c3d-quirks/duplicate_labels.md): renamed as
+# docs/io.md says, one stderr line per renamed point, values as the generator wrote them.
+dup="$data/c3d-quirks/duplicate_labels.c3d"
+"$gk" convert "$dup" dup.csv 2>err.txt; rc=$?
+names="RANK PersonA:PELV RANK_3 PersonB:PELV POINT5 RANK_2 LASI RANK_4"
+header=frame,time; for n in $names; do header="$header,${n}_X,${n}_Y,${n}_Z"; done
+check "duplicate labels: c3d -> csv succeeds" '[ $rc -eq 0 ]'
+check "duplicate labels: csv columns as documented" '[ "$(head -1 dup.csv)" = "$header" ]'
+# point k (1-based), frame index f: 100k + f, -10k, k + f/2; point 3 has a gap in frame 2
+row1=1,0; row2=2,0.01; for k in 1 2 3 4 5 6 7 8; do
+  row1="$row1,$((100 * k)),$((-10 * k)),$k"
+  if [ $k -eq 3 ]; then row2="$row2,,,"; else row2="$row2,$((100 * k + 1)),$((-10 * k)),$k.5"; fi
+done
+check "duplicate labels: values of every point" '[ "$(sed -n 2p dup.csv)" = "$row1" ] && [ "$(sed -n 3p dup.csv)" = "$row2" ]'
+check "duplicate labels: one stderr line per renamed point" '[ $(grep -c "^convert: point " err.txt) -eq 5 ]'
+check "duplicate labels: the messages say why" 'grep -qxF "convert: point 3 '"'RANK'"' written as '"'RANK_3'"' (the label occurs 3 times; '"'RANK_2'"' is taken)" err.txt && grep -qxF "convert: point 5 '"''"' written as '"'POINT5'"' (empty label)" err.txt && grep -qF "point 2 '"'PersonA:PELV'"' written as '"'PersonA:PELV'"' (2 labels are '"'PELV'"' without their subject prefix)" err.txt'
+"$gk" convert "$dup" dup.trc 2>err.txt; rc=$?
+trcnames="Frame#	Time"; for n in $names; do trcnames="$trcnames	$n		"; done
+check "duplicate labels: trc names row as documented" '[ $rc -eq 0 ] && [ "$(sed -n 4p dup.trc)" = "$trcnames" ] && [ $(grep -c "^convert: point " err.txt) -eq 5 ]'
+"$gk" convert dup.trc dup2.csv 2>err.txt && "$gk" convert dup.csv dup3.c3d && "$gk" convert dup3.c3d dup3.csv 2>/dev/null
+check "duplicate labels: trc -> csv and csv -> c3d -> csv read back the same points" 'cmp -s dup.csv dup2.csv && cmp -s dup.csv dup3.csv'
+check "duplicate labels: read back, only the prefixed names are reported" '[ $(grep -c "^convert: point " err.txt) -eq 2 ]'
+"$gk" convert "$mv" plain.csv 2>err.txt
+check "no duplicates: nothing reported renamed" '! grep -q "^convert: point " err.txt'
+
 # Errors: one line, non-zero, nothing left behind, nothing overwritten.
 echo "precious" > keep.csv
 "$gk" convert missing.c3d keep.csv 2>err.txt; rc=$?
