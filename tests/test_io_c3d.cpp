@@ -14,10 +14,13 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/csv.hpp"
+#include "gaitkin/io/trc.hpp"
 
 using gaitkin::FormatError;
 using gaitkin::PointKind;
@@ -972,8 +975,11 @@ TEST_CASE("write_c3d replaces the target atomically and rejects impossible trial
           "[c3d][write]") {
   const std::string path = std::string(GAITKIN_BINARY_DIR) + "/test_io_c3d_atomic.c3d";
   Trial bad = make_trial();
-  bad.analog.rate = 250.0;  // not a whole multiple of 100 Hz
-  CHECK_THROWS_AS(write_c3d(bad, path), gaitkin::InvalidArgument);
+  // Analog rows that are no whole number per frame (a rate that is no whole multiple of the
+  // point rate is written as it is: see the quirk files).
+  REQUIRE(bad.analog.samples.rows() > 1);
+  bad.analog.samples.conservativeResize(bad.analog.samples.rows() - 1, bad.analog.samples.cols());
+  CHECK_THROWS_WITH(write_c3d(bad, path), Catch::Contains("a whole number of samples per frame"));
   CHECK_FALSE(std::ifstream(path).good());
   write_c3d(make_trial(), path);
   CHECK(read_c3d(path).point_count() == 5);
@@ -1229,4 +1235,154 @@ TEST_CASE("random bytes and mutated files give a Trial or a FormatError, nothing
   CHECK(format_errors > 0);
   CHECK(successes > 0);
   CHECK(format_errors + successes == rounds);
+}
+
+// ---- tests/data/c3d-quirks: files made from the C3D specification by make_quirks.py -------
+
+namespace {
+
+// make_quirks.py's values: point p in frame index f, analog channel c in sample s.
+Eigen::Vector3d quirk_point(std::size_t p, std::size_t f) {
+  const auto pd = static_cast<double>(p), fd = static_cast<double>(f);
+  return Eigen::Vector3d(100 * pd + fd + 0.5, 200 + pd - 0.25 * fd, 1000 + 10 * fd);
+}
+double quirk_analog(std::size_t c, std::size_t s) {
+  return static_cast<double>(
+      static_cast<float>(0.5 * static_cast<double>(c + 1) + 0.001 * static_cast<double>(s)));
+}
+
+std::string all_warnings(const Trial& t) {
+  std::string out;
+  for (const std::string& w : t.warnings) out += w + "\n";
+  return out;
+}
+
+// Checks every sample of `t` against make_quirks.py's formula (NaN where `gap(p, f)`).
+template <typename Gap>
+void check_quirk_values(const Trial& t, std::size_t points, std::size_t frames, Gap gap) {
+  REQUIRE(t.point_count() == points);
+  REQUIRE(t.frame_count() == frames);
+  for (std::size_t f = 0; f < frames; ++f)
+    for (std::size_t p = 0; p < points; ++p) {
+      INFO("point " << p << " frame " << f);
+      if (gap(p, f))
+        CHECK(t.point(f, p).array().isNaN().all());
+      else
+        CHECK(t.point(f, p) == quirk_point(p, f));  // all exact in float
+    }
+}
+
+// CSV, TRC (markers) and C3D written and read back give the same samples.
+void check_round_trips(const Trial& t) {
+  std::stringstream csv;
+  gaitkin::io::write_csv(csv, t);
+  const Trial from_csv = gaitkin::io::read_csv(csv, "quirk.csv", t.rate);
+  CHECK(from_csv.frame_count() == t.frame_count());
+  CHECK(same_positions(from_csv, t));
+  if (t.point_count() > 0) {
+    std::stringstream trc;
+    gaitkin::io::write_trc(trc, t);
+    const Trial from_trc = gaitkin::io::read_trc(trc, "quirk.trc");
+    CHECK(from_trc.frame_count() == t.frame_count());
+    CHECK(same_positions(from_trc, t));
+  }
+  const Trial from_c3d = read_bytes(write_c3d_bytes(t));
+  CHECK(from_c3d.frame_count() == t.frame_count());
+  CHECK(same_positions(from_c3d, t));
+  CHECK(from_c3d.analog.samples == t.analog.samples);
+  CHECK(from_c3d.analog.rate == t.analog.rate);
+}
+
+}  // namespace
+
+TEST_CASE("quirk files: large positive residual words are measured samples", "[c3d][quirks]") {
+  const Trial t = read_c3d(data_path("c3d-quirks/large_residual.c3d"));
+  check_quirk_values(t, 2, 4, [](std::size_t p, std::size_t f) { return p == 1 && f == 2; });
+  CHECK(t.warnings.empty());
+  check_round_trips(t);
+}
+
+TEST_CASE("quirk files: parameter sections the header miscounts or misdirects", "[c3d][quirks]") {
+  const auto none = [](std::size_t, std::size_t) { return false; };
+  struct Case {
+    const char* file;
+    const char* warning;
+  };
+  for (const Case c : {Case{"params_undercounted.c3d", "but its records run on to byte"},
+                       Case{"params_zero_blocks.c3d", "says 0 blocks"},
+                       Case{"param_bad_offset.c3d", "its offset word (32767)"}}) {
+    INFO(c.file);
+    const Trial t = read_c3d(data_path(std::string("c3d-quirks/") + c.file));
+    check_quirk_values(t, 2, 3, none);
+    CHECK(t.source_units == "mm");
+    CHECK(t.labels == std::vector<std::string>{"A", "B"});
+    CHECK_THAT(all_warnings(t), Catch::Contains(c.warning));
+    check_round_trips(t);
+  }
+}
+
+TEST_CASE("quirk files: header words that disagree with the parameters", "[c3d][quirks]") {
+  const Trial t = read_c3d(data_path("c3d-quirks/header_disagrees.c3d"));
+  check_quirk_values(t, 2, 3, [](std::size_t, std::size_t) { return false; });
+  REQUIRE(t.analog.samples.rows() == 6);
+  REQUIRE(t.analog.samples.cols() == 2);
+  for (std::size_t s = 0; s < 6; ++s)
+    for (std::size_t c = 0; c < 2; ++c)
+      CHECK(t.analog.samples(static_cast<Eigen::Index>(s), static_cast<Eigen::Index>(c)) ==
+            quirk_analog(c, s));
+  const std::string w = all_warnings(t);
+  CHECK_THAT(w, Catch::Contains("header word 2 says 1 points, POINT:USED says 2"));
+  CHECK_THAT(w, Catch::Contains("header word 3 says 5 analog values per frame"));
+  CHECK_THAT(w, Catch::Contains("header word 9 says the data start at block 2"));
+  check_round_trips(t);
+}
+
+TEST_CASE("quirk files: an analog-only file keeps its frames", "[c3d][quirks]") {
+  const Trial t = read_c3d(data_path("c3d-quirks/analog_only.c3d"));
+  CHECK(t.point_count() == 0);
+  CHECK(t.frame_count() == 199);  // before: 0, from an empty position array
+  REQUIRE(t.analog.samples.rows() == 1990);
+  CHECK(t.analog.rate == 1000);
+  CHECK(t.analog.samples(1989, 1) == quirk_analog(1, 1989));
+  CHECK(t.warnings.empty());
+  std::stringstream csv;
+  gaitkin::io::write_csv(csv, t);
+  std::string header;
+  std::getline(csv, header);
+  CHECK(header == "frame,time");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  CHECK(rows == 199);
+  check_round_trips(t);
+}
+
+TEST_CASE("quirk files: an analog rate that is no whole multiple of the point rate",
+          "[c3d][quirks]") {
+  const Trial t = read_c3d(data_path("c3d-quirks/analog_rate_not_multiple.c3d"));
+  check_quirk_values(t, 1, 3, [](std::size_t, std::size_t) { return false; });
+  CHECK(t.analog.rate == 1000);
+  REQUIRE(t.analog.samples.rows() == 48);  // 16 samples per frame, header word 10
+  CHECK(t.analog.samples(47, 0) == quirk_analog(0, 47));
+  CHECK_THAT(all_warnings(t), Catch::Contains("is not a whole multiple of POINT:RATE"));
+  // Written back (before: "expected a whole number, got 16.6667"): same samples, same rate,
+  // the vendor's group kept.
+  const Trial back = read_bytes(write_c3d_bytes(t));
+  CHECK(back.analog.samples == t.analog.samples);
+  CHECK(back.analog.rate == 1000);
+  const gaitkin::Parameter* note = back.parameters.find("VENDOR", "NOTE");
+  REQUIRE(note);
+  CHECK(note->strings == std::vector<std::string>{"kept"});
+  check_round_trips(t);
+}
+
+TEST_CASE("quirk files: a marker at exactly (0, 0, 0) is a gap, counted; a model output is not",
+          "[c3d][quirks]") {
+  const Trial t = read_c3d(data_path("c3d-quirks/zero_samples.c3d"));
+  REQUIRE(t.kinds[1] == PointKind::Angle);
+  CHECK(t.point(1, 0).array().isNaN().all());
+  CHECK(t.point(0, 1) == Eigen::Vector3d::Zero());  // the angle keeps its zeros
+  CHECK(t.point(0, 0) == quirk_point(0, 0));
+  CHECK(t.point(2, 1) == quirk_point(1, 2));
+  CHECK_THAT(all_warnings(t),
+             Catch::Contains("1 marker samples at exactly (0, 0, 0)") && Catch::Contains("A 1"));
 }

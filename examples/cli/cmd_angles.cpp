@@ -135,7 +135,7 @@ int run_angles(AnglesOptions a) {
                  "goes with --method gom or segment");
     refuse_given(a, {"--walking"}, "goes with --kinect-skeleton");
   }
-  Trial trial = io::read_trial(a.trial);
+  Trial trial = read_input(a.trial);
   MarkerSteps steps;
   steps.fill_gaps = a.fill_gaps;
   steps.cutoff_hz = a.cutoff_hz;

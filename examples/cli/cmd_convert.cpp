@@ -26,7 +26,7 @@ int run_convert(const ConvertOptions& o) {
   const io::TrialFormat out_format = io::format_from_path(out);
   if (!o.up.empty() && out_format != io::TrialFormat::C3d)
     throw UsageError("--up goes with a .c3d OUT: CSV, TRC and MOT files cannot state the vertical");
-  Trial trial = io::read_trial(in);
+  Trial trial = read_input(in);
   if (!o.up.empty()) {
     // Record the stated vertical only once the data agree with it.
     LabVerticalOptions vertical;

@@ -69,7 +69,7 @@ int run_cycles(const CyclesOptions& a) {
       throw UsageError("an output is one of the inputs; gaitkin never overwrites its input");
 
   const Table table = io::read_csv_table(angles_path);
-  const Trial trial = io::read_trial(trial_path);
+  const Trial trial = read_input(trial_path);
   // Frame numbers of the table's rows.
   const std::size_t rows = table.row_count();
   std::vector<double> frame(rows);

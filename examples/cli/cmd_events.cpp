@@ -40,7 +40,7 @@ int run_events(const EventsOptions& o) {
   if (out != "-" && (in == out || std::filesystem::equivalent(in, out, ec)))
     throw UsageError("TRIAL and --out are the same file; gaitkin never overwrites its input");
   const io::TrialFormat format = io::format_from_path(out);
-  Trial trial = io::read_trial(in);
+  Trial trial = read_input(in);
   std::vector<GaitEvent> events;
   if (!o.detect) events = gait_events_from_trial(trial);
   if (events.empty()) {

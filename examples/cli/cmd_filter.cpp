@@ -70,7 +70,7 @@ int run_filter(const FilterOptions& o) {
     throw UsageError("IN and OUT are the same file; gaitkin never overwrites its input");
   MarkerSteps steps = o.steps;
   steps.high_pass = o.type == "high";
-  Trial trial = io::read_trial(o.in);
+  Trial trial = read_input(o.in);
   process_markers(trial, steps, "filter");
   io::write_trial(trial, o.out, command_line());
   return 0;

@@ -109,6 +109,9 @@ int run_info(const InfoOptions& o) {
     vertical["problem"] = e.what();
   }
   j["vertical"] = vertical;
+  // What the reader tolerated (a header that disagrees with the parameters, zero samples read
+  // as gaps, ...): docs/io.md, "What the C3D reader tolerates".
+  j["warnings"] = t.warnings;
 
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -142,6 +145,9 @@ int run_info(const InfoOptions& o) {
       std::printf("; %zu force plates horizontal", vertical["plates_checked"].get<std::size_t>());
     std::printf(")\n");
   }
+  std::printf("  warnings    %zu%s\n", t.warnings.size(),
+              t.warnings.empty() ? "" : " (what the reader tolerated in the file)");
+  for (const std::string& w : t.warnings) std::printf("    %s\n", w.c_str());
   std::printf("  subject measurements %zu%s\n", subject.size(),
               subject.size() ? "" : " (none stored in the file)");
   for (const auto& [name, value] : subject.all())

@@ -62,6 +62,9 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial);
 /// The subject prefix markers are looked up with in `trial`: --prefix when given, else the
 /// one prefix of a single-subject C3D file (SUBJECTS:LABEL_PREFIXES), else none (common.cpp).
 std::string marker_prefix(const AnglesOptions& o, const Trial& trial);
+/// Reads a trial (io::read_trial()) and says on stderr what the reader tolerated in it
+/// (Trial::warnings), one "warning: PATH: ..." line each.
+Trial read_input(const std::string& path);
 /// The vertical --up states (empty: none).
 std::optional<LabAxis> stated_up(const std::string& up);
 /// Says on stderr how the lab's vertical was decided when neither the file nor --up stated it.

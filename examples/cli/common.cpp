@@ -70,7 +70,7 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
     throw InvalidArgument("'" + o.trial +
                           "' holds no subject measurements (no PROCESSING group): give --subject");
   if (o.static_path.empty()) return out;
-  out.static_trial = io::read_trial(o.static_path);
+  out.static_trial = read_input(o.static_path);
   const Trial& st = *out.static_trial;
   const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, marker_prefix(o, st));
   std::fprintf(stderr,
@@ -98,6 +98,13 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
   }
   m = cal.applied_to(m);
   return out;
+}
+
+Trial read_input(const std::string& path) {
+  Trial t = io::read_trial(path);
+  for (const std::string& w : t.warnings)
+    std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+  return t;
 }
 
 std::optional<LabAxis> stated_up(const std::string& up) {

@@ -85,4 +85,25 @@ check "info lists the EVENT group" 'grep -q "Foot Strike" events.txt'
 "$gk" info --help > help.txt
 check "info --help" 'grep -q "usage: gaitkin info" help.txt'
 
+# ---- C3D files as vendors write them (issue 14; tests/data/c3d-quirks) ----------------------
+q="$data/c3d-quirks"
+"$gk" info "$q/header_disagrees.c3d" > qinfo.txt 2>&1; rc=$?
+check "info reads a file whose header disagrees with its parameters and lists the warnings" '[ $rc -eq 0 ] && grep -q "warnings    3" qinfo.txt && grep -q "header word 2 says 1 points, POINT:USED says 2" qinfo.txt'
+"$gk" info "$q/header_disagrees.c3d" --json > qinfo.json
+check "info --json has the warnings" 'grep -q "\"warnings\": \[" qinfo.json && grep -q "header word 9 says" qinfo.json'
+"$gk" convert "$q/header_disagrees.c3d" qh.csv 2>err.txt; rc=$?
+check "convert says what the reader tolerated, on stderr" '[ $rc -eq 0 ] && [ $(grep -c "^warning: .*header_disagrees.c3d: " err.txt) -eq 3 ]'
+"$gk" convert "$q/analog_only.c3d" qa.csv 2>err.txt; rc=$?
+check "an analog-only file converts to its frame and time columns, 199 rows" '[ $rc -eq 0 ] && [ "$(head -1 qa.csv)" = "frame,time" ] && [ $(wc -l < qa.csv) -eq 200 ] && [ "$(tail -1 qa.csv)" = "199,1.98" ]'
+"$gk" convert "$q/analog_rate_not_multiple.c3d" qr.c3d 2>err.txt; rc=$?
+"$gk" info qr.c3d --json > qr.json
+check "1000 Hz analog with 60 Hz points converts C3D to C3D and keeps its rate" '[ $rc -eq 0 ] && grep -q "\"analog_rate_hz\": 1000" qr.json'
+"$gk" info "$q/zero_samples.c3d" > qz.txt
+check "info counts the marker samples at (0, 0, 0) read as gaps" 'grep -q "1 marker samples at exactly (0, 0, 0) with a valid residual were read as gaps (a missing sample some writers store as zeros): A 1" qz.txt'
+for f in large_residual params_undercounted params_zero_blocks param_bad_offset; do
+  "$gk" convert "$q/$f.c3d" "q_$f.trc" 2>/dev/null && "$gk" convert "q_$f.trc" "q_$f.c3d" 2>/dev/null && "$gk" convert "q_$f.c3d" "q_$f.csv" 2>/dev/null; rc=$?
+  "$gk" convert "$q/$f.c3d" "q_${f}_direct.csv" 2>/dev/null
+  check "$f.c3d: C3D -> TRC -> C3D -> CSV gives the direct CSV's samples" '[ $rc -eq 0 ] && cmp -s <(cut -d, -f3- "q_$f.csv") <(cut -d, -f3- "q_${f}_direct.csv")'
+done
+
 exit $fail

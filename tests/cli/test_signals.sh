@@ -49,7 +49,8 @@ check "high-pass takes the walking offset away" 'column LASI_X fh.csv | awk "{s+
 "$gk" filter "$pig" fg.c3d --cutoff 6 --fill-gaps 10 2>err.txt
 check "gaps at the ends are not filled, and the report says so" 'grep -q "filled 0 marker frames" err.txt && [ -s fg.c3d ]'
 "$gk" filter "$nz" bad.csv --cutoff 60 2>err.txt; rc=$?
-check "a cut-off at Nyquist fails with one line, nothing written" '[ $rc -eq 1 ] && [ $(wc -l < err.txt) -eq 1 ] && grep -q Nyquist err.txt && [ ! -e bad.csv ]'
+# (besides the reader's warning: the file's unlabelled points *5 and *10 are (0, 0, 0) throughout)
+check "a cut-off at Nyquist fails with one line, nothing written" '[ $rc -eq 1 ] && [ $(grep -vc "^warning: " err.txt) -eq 1 ] && grep -q Nyquist err.txt && [ ! -e bad.csv ]'
 "$gk" filter "$nz" bad.csv 2>err.txt; rc=$?
 check "--cutoff is required" '[ $rc -eq 2 ]'
 "$gk" filter "$nz" bad.csv --cutoff 6 --order 2.5 2>err.txt; rc=$?

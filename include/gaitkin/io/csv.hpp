@@ -194,6 +194,7 @@ inline Trial trial_from_csv_table(const Table& table, const std::string& source,
     trial.rate = fallback_rate;
   }
   const std::size_t points = trial.labels.size();
+  if (points == 0) trial.frames_without_points = rows;  // frame and time only (analog-only data)
   trial.positions.resize(rows * points * 3);
   for (std::size_t p = 0; p < points; ++p)
     for (std::size_t a = 0; a < 3; ++a) {
