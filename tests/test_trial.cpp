@@ -218,3 +218,15 @@ TEST_CASE("the two clocks are named apart: tables from the first frame, events f
   CHECK(gaitkin::c3d_event_time(t.frame_number(0), t.rate) == Approx(694.0 / 120));
   CHECK(gaitkin::frame_of_c3d_event_time(694.0 / 120, t.rate) == Approx(695));
 }
+
+TEST_CASE("a label one subject repeats is found, the first in file order", "[trial]") {
+  Trial t;
+  t.rate = 100;
+  t.add_point("A:RANK", PointKind::Marker, 1);
+  t.add_point("A:RANK", PointKind::Marker, 1);
+  t.add_point("B:LKNE", PointKind::Marker, 1);
+  CHECK(t.find("RANK") == std::optional<std::size_t>(0));  // was: "ambiguous"
+  CHECK(t.find("A:RANK") == std::optional<std::size_t>(0));
+  t.add_point("B:RANK", PointKind::Marker, 1);
+  CHECK_THROWS_WITH(t.find("RANK"), Catch::Contains("'A:RANK', 'B:RANK'"));
+}

@@ -106,8 +106,9 @@ struct Trial {
   ///   prefix at all (a file that does not use prefixes, as Nexus writes SUBJECTS:USES_PREFIXES
   ///   = 0), it matches the unprefixed "LKNE": the file has one subject's names only;
   /// - a `name` without one ("LKNE") also matches a prefixed label ("Test:LKNE") when exactly
-  ///   one subject has it; when several do ("A:LKNE", "B:LKNE") it throws InvalidArgument
-  ///   naming them (say which subject: "A:LKNE").
+  ///   one subject has it (the first in file order when that subject repeats it); when several
+  ///   do ("A:LKNE", "B:LKNE") it throws InvalidArgument naming them (say which subject:
+  ///   "A:LKNE").
   /// nullopt when absent.
   std::optional<std::size_t> find(const std::string& name) const {
     for (std::size_t i = 0; i < labels.size(); ++i)
@@ -126,6 +127,7 @@ struct Trial {
     std::string candidates;
     for (std::size_t i = 0; i < labels.size(); ++i) {
       if (strip_subject_prefix(labels[i]) != name) continue;
+      if (found && labels[i] == labels[*found]) continue;  // one subject's repeated label
       candidates += (count++ ? ", '" : "'") + labels[i] + "'";
       if (!found) found = i;
     }
