@@ -35,8 +35,7 @@ int run_convert(const ConvertOptions& o) {
     trial.up = lab_vertical(trial, vertical).up;
   }
   // Duplicate and empty labels are renamed in CSV, TRC and MOT: one line per point.
-  for (const PointRename& r : io::write_trial(trial, out, command_line()))
-    std::fprintf(stderr, "convert: %s\n", r.message().c_str());
+  write_output(trial, out, "convert");
   // TRC holds markers only, MOT joint angles only: say what was left out.
   std::size_t written = trial.point_count();
   const io::TrialFormat format = io::format_from_path(out);

@@ -72,7 +72,7 @@ int run_filter(const FilterOptions& o) {
   steps.high_pass = o.type == "high";
   Trial trial = read_input(o.in);
   process_markers(trial, steps, "filter");
-  io::write_trial(trial, o.out, command_line());
+  write_output(trial, o.out, "filter");
   return 0;
 }
 

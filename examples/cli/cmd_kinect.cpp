@@ -47,7 +47,7 @@ int run_kinect(const KinectOptions& a) {
 
   std::vector<io::LandmarkReport> report;
   const Trial trial = io::track_recording(folder, camera, set, opt, &report);
-  io::write_trial(trial, out, command_line());
+  write_output(trial, out, "kinect");
   const std::size_t n = trial.frame_count();
   std::fprintf(stderr, "kinect: %zu frames, marker set %s, %s frame\n", n, set.name.c_str(),
                frame.c_str());

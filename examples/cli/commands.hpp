@@ -65,6 +65,9 @@ std::string marker_prefix(const AnglesOptions& o, const Trial& trial);
 /// Reads a trial (io::read_trial()) and says on stderr what the reader tolerated in it
 /// (Trial::warnings), one "warning: PATH: ..." line each.
 Trial read_input(const std::string& path);
+/// Writes a trial (io::write_trial()) and says on stderr, one "WHO: ..." line each, which
+/// points a CSV, TRC or MOT output renamed (duplicate or empty labels).
+void write_output(const Trial& trial, const std::string& path, const char* who);
 /// The vertical --up states (empty: none).
 std::optional<LabAxis> stated_up(const std::string& up);
 /// Says on stderr how the lab's vertical was decided when neither the file nor --up stated it.

@@ -107,6 +107,11 @@ Trial read_input(const std::string& path) {
   return t;
 }
 
+void write_output(const Trial& trial, const std::string& path, const char* who) {
+  for (const PointRename& r : io::write_trial(trial, path, command_line()))
+    std::fprintf(stderr, "%s: %s\n", who, r.message().c_str());
+}
+
 std::optional<LabAxis> stated_up(const std::string& up) {
   if (up.empty()) return std::nullopt;
   return lab_axis_from_string(up, "--up");

@@ -100,6 +100,10 @@ check "an analog-only file converts to its frame and time columns, 199 rows" '[ 
 check "1000 Hz analog with 60 Hz points converts C3D to C3D and keeps its rate" '[ $rc -eq 0 ] && grep -q "\"analog_rate_hz\": 1000" qr.json'
 "$gk" info "$q/zero_samples.c3d" > qz.txt
 check "info counts the marker samples at (0, 0, 0) read as gaps" 'grep -q "1 marker samples at exactly (0, 0, 0) with a valid residual were read as gaps (a missing sample some writers store as zeros): A 1" qz.txt'
+"$gk" filter "$data/c3d-quirks/duplicate_labels.c3d" qd.csv --cutoff 10 2>err.txt; rc=$?
+check "filter says what its CSV renamed, as convert does" '[ $rc -eq 0 ] && grep -q "^filter: point .* written as" err.txt'
+"$gk" convert "$q/analog_only.c3d" qa.trc 2>/dev/null && "$gk" info qa.trc > qat.txt
+check "an analog-only file's TRC keeps its 199 frames" 'grep -q "frames      199 (1 to 199" qat.txt'
 for f in large_residual params_undercounted params_zero_blocks param_bad_offset; do
   "$gk" convert "$q/$f.c3d" "q_$f.trc" 2>/dev/null && "$gk" convert "q_$f.trc" "q_$f.c3d" 2>/dev/null && "$gk" convert "q_$f.c3d" "q_$f.csv" 2>/dev/null; rc=$?
   "$gk" convert "$q/$f.c3d" "q_${f}_direct.csv" 2>/dev/null

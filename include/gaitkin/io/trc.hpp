@@ -155,6 +155,7 @@ inline Trial parse_trc(std::string_view text, const std::string& source) {
     throw_at_line(source, last_line,
                   "NumFrames says " + std::to_string(frames) + ", the file has " +
                       std::to_string(rows) + " data rows");
+  if (points == 0) trial.frames_without_points = rows;  // frames without markers (analog only)
   if (rows == 0) {
     const std::string start = value_of("OrigDataStartFrame", false);
     if (const auto f = parse_number(start); f && *f == std::floor(*f) && std::abs(*f) < INT_MAX)
