@@ -188,9 +188,9 @@ inline std::string write_c3d_bytes(const Trial& trial, const C3dWriteOptions& op
     if (frames > 0) {
       spf = rows / frames;
       if (spf == 0 || rows != frames * spf)
-        throw_expected("C3D analog sample count", "a whole number of samples per frame (" +
-                           std::to_string(frames) + " frames)",
-                       rows);
+        throw_expected(
+            "C3D analog sample count",
+            "a whole number of samples per frame (" + std::to_string(frames) + " frames)", rows);
     } else {
       if (!(ratio >= 0.5 && ratio <= 65535.0))
         throw_expected("C3D analog rate / point rate", "a whole number from 1 to 65535", ratio);
