@@ -21,8 +21,11 @@ if command -v clang-format >/dev/null 2>&1; then
 fi
 
 echo "== Release build (tests, CLI, examples, header check; benchmarks: scripts/bench.sh)"
+# The test programs at -O1 (docs/performance.md, "The test command": half their -O3 compile
+# time, three minutes of CPU); the library's -O3 code runs in the command line's end-to-end
+# tests and the examples, which keep the Release flags.
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DGAITKIN_BUILD_BENCHMARKS=OFF -DGAITKIN_HEADER_CHECK=ON
+  -DGAITKIN_BUILD_BENCHMARKS=OFF -DGAITKIN_HEADER_CHECK=ON -DGAITKIN_TEST_CXX_FLAGS=-O1
 cmake --build build/release -j "$jobs"
 (cd build/release && ctest --output-on-failure -j "$jobs") || status=1
 
@@ -38,10 +41,11 @@ cmake --build build/sanitize -j "$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Release only (docs/performance.md, "The test command"): the consumer tests (they build outside
-# our flags), the include-rule scripts (no C++ runs), and the command line's end-to-end tests
+# our flags), the include-rule scripts and the compile-failure test (no C++ runs), and the
+# command line's end-to-end tests
 # (the CLI is not built here; its code is the library's, which the tests above run under the
 # sanitizers). Heavy end-to-end tests added later (Python, the browser, batch kills) belong here.
-(cd build/sanitize && ctest --output-on-failure -j "$jobs" -E '^(consumer_|include_rules)') || status=1
+(cd build/sanitize && ctest --output-on-failure -j "$jobs" -E '^(consumer_|include_rules|compile_fail_)') || status=1
 
 if [ $status -ne 0 ]; then
   echo "test.sh: FAILED"

@@ -21,6 +21,10 @@ function(gaitkin_add_test name)
     GAITKIN_TEST_DATA_DIR="${GAITKIN_TEST_DATA_DIR}"
     GAITKIN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   gaitkin_project_options(${name})
+  if(GAITKIN_TEST_CXX_FLAGS)
+    separate_arguments(_flags UNIX_COMMAND "${GAITKIN_TEST_CXX_FLAGS}")
+    target_compile_options(${name} PRIVATE ${_flags})
+  endif()
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
 endfunction()
 
@@ -74,6 +78,11 @@ if(GAITKIN_HEADER_CHECK)
     string(MAKE_C_IDENTIFIER "${_h}" _id)
     # gom/ headers need Ceres; skip them when it was not found.
     if(_h MATCHES "^gaitkin/gom[/.]" AND NOT GAITKIN_HAVE_CERES)
+      continue()
+    endif()
+    # The core's folder umbrellas: gaitkin.hpp includes all four, and each header they list has
+    # its own translation unit here, so gaitkin.hpp's covers them (17 s of compile time).
+    if(_h MATCHES "^gaitkin/(pig|signal|stats|kinect)\\.hpp$")
       continue()
     endif()
     set(_probe "")
