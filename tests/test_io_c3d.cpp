@@ -1386,4 +1386,23 @@ TEST_CASE("quirk files: a marker at exactly (0, 0, 0) is a gap, counted; a model
   CHECK_THAT(all_warnings(t),
              Catch::Contains("1 marker samples at exactly (0, 0, 0)") && Catch::Contains("A 1"));
   check_round_trips(t);  // the gap is written as a gap, the angle's zeros as zeros
+  // The other readers' reading, on request: zeros are positions, nothing counted.
+  gaitkin::io::C3dReadOptions as_positions;
+  as_positions.zero_markers_are_gaps = false;
+  const Trial z = read_c3d(data_path("c3d-quirks/zero_samples.c3d"), as_positions);
+  CHECK(z.point(1, 0) == Eigen::Vector3d::Zero());
+  CHECK(z.warnings.empty());
+  // gait-pig-nz.c3d's unlabelled *5 and *10, (0, 0, 0) in every frame: gaps by default (the
+  // one change to a file of tests/data), positions as before with the option.
+  const Trial nz = read_c3d(data_path("c3d-formats/sample_03/gait-pig-nz.c3d"));
+  const Trial nz_zero = read_c3d(data_path("c3d-formats/sample_03/gait-pig-nz.c3d"), as_positions);
+  const std::size_t star5 = nz.index_of("*5");
+  CHECK(nz.point(0, star5).array().isNaN().all());
+  CHECK(nz_zero.point(0, star5) == Eigen::Vector3d::Zero());
+  for (std::size_t p = 0; p < nz.point_count(); ++p)
+    if (nz.labels[p] != "*5" && nz.labels[p] != "*10")
+      for (std::size_t f = 0; f < nz.frame_count(); ++f) {
+        const Eigen::Vector3d a = nz.point(f, p), b = nz_zero.point(f, p);
+        CHECK(((a.array().isNaN().all() && b.array().isNaN().all()) || a == b));
+      }
 }

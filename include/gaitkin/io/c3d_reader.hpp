@@ -40,6 +40,14 @@
 
 namespace gaitkin::io {
 
+/// Options of read_c3d() and read_c3d_bytes().
+struct C3dReadOptions {
+  /// A marker sample at exactly (0, 0, 0) with a valid residual is read as a gap and counted in
+  /// Trial::warnings (docs/io.md, "NaN policy"); false reads it as a position at the lab's
+  /// origin, as ezc3d, BTK and the other readers do.
+  bool zero_markers_are_gaps = true;
+};
+
 namespace detail {
 
 /// The POINT list parameter that names the points of each non-marker kind.
@@ -316,7 +324,8 @@ namespace detail {
 /// least the end of the parameter section when the file is that long) of a file of
 /// `file_size` bytes; fills every field of `t` but the data and allocates it. Returns the
 /// layout of the data section, checked against `file_size`.
-inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial& t) {
+inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial& t,
+                               const C3dReadOptions& options = {}) {
   const std::uint8_t* data = f.data();
   const std::uint64_t size = file_size;
   f.need(0, 512, "C3D header (512 bytes)");
@@ -623,7 +632,7 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
   for (std::size_t i = 0; i < L.points; ++i) {
     L.point_factor[i] =
         (L.float_storage ? 1.0 : scale) * (t.kinds[i] == PointKind::Marker ? unit_factor : 1.0);
-    L.zero_is_gap[i] = t.kinds[i] == PointKind::Marker;
+    L.zero_is_gap[i] = options.zero_markers_are_gaps && t.kinds[i] == PointKind::Marker;
   }
 
   // ---- analog -----------------------------------------------------------------------------
@@ -721,10 +730,11 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
 /// Reads a C3D file held in memory; `name_for_errors` names it in FormatError messages.
 /// Throws FormatError for anything the format does not allow (see docs/io.md).
 inline Trial read_c3d_bytes(const std::uint8_t* data, std::size_t size,
-                            const std::string& name_for_errors) {
+                            const std::string& name_for_errors,
+                            const C3dReadOptions& options = {}) {
   const detail::C3dBytes f(data, size, name_for_errors);
   Trial t;
-  const detail::C3dLayout L = detail::c3d_read_head(f, size, t);
+  const detail::C3dLayout L = detail::c3d_read_head(f, size, t, options);
   std::vector<std::uint64_t> zero_samples(L.points, 0);
   if (L.frames > 0 && L.frame_bytes > 0)
     detail::c3d_convert(data + L.data_offset, 0, L.frames, L, t, zero_samples.data());
@@ -735,7 +745,7 @@ inline Trial read_c3d_bytes(const std::uint8_t* data, std::size_t size,
 /// Reads a C3D file. Throws IoError when it cannot be read, FormatError when it is not valid.
 /// The header and parameters are read first, then the data section in blocks of about 256 KiB
 /// converted straight into the trial (no copy of the whole file is held).
-inline Trial read_c3d(const std::string& path) {
+inline Trial read_c3d(const std::string& path, const C3dReadOptions& options = {}) {
   struct File {
     std::FILE* f;
     ~File() { std::fclose(f); }
@@ -788,7 +798,7 @@ inline Trial read_c3d(const std::string& path) {
   }
   Trial t;
   const detail::C3dLayout L =
-      detail::c3d_read_head(detail::C3dBytes(head.data(), head.size(), path), size, t);
+      detail::c3d_read_head(detail::C3dBytes(head.data(), head.size(), path), size, t, options);
   std::vector<std::uint64_t> zero_samples(L.points, 0);
   if (L.frames == 0 || L.frame_bytes == 0) return t;
   const std::uint64_t per_chunk = std::max<std::uint64_t>(1, (256u << 10) / L.frame_bytes);
