@@ -59,8 +59,13 @@ if(GAITKIN_BUILD_CLI)
   add_dependencies(test_ir_tracking gaitkin_cli)
 endif()
 if(GAITKIN_HAVE_CERES)
-  gaitkin_add_test(test_rotation_jet test_rotation_jet.cpp LIBS gaitkin::gom)
-  gaitkin_add_test(test_plugin_gait_jet test_plugin_gait_jet.cpp LIBS gaitkin::gom)
+  # The ceres::Jet instantiations of the rotations and of Plug-in-Gait: not in the sanitizer
+  # build (50 s of its compile time), whose tests run the same templates on double; the Release
+  # pass runs them.
+  if(NOT GAITKIN_SANITIZE)
+    gaitkin_add_test(test_rotation_jet test_rotation_jet.cpp LIBS gaitkin::gom)
+    gaitkin_add_test(test_plugin_gait_jet test_plugin_gait_jet.cpp LIBS gaitkin::gom)
+  endif()
   gaitkin_add_test(test_gom test_gom.cpp LIBS gaitkin::gom gaitkin::io)
   gaitkin_add_test(test_gom_plugin_gait test_gom_plugin_gait.cpp LIBS gaitkin::gom gaitkin::io)
 endif()
