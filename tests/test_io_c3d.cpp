@@ -250,6 +250,17 @@ std::string expect_format_error(const std::vector<std::uint8_t>& b, const std::s
   return {};
 }
 
+/// `b` with `bytes` written over it from offset `at` (a byte edit of a file).
+std::vector<std::uint8_t> with_bytes(std::vector<std::uint8_t> b, std::size_t at,
+                                     const std::vector<std::uint8_t>& bytes) {
+  std::copy(bytes.begin(), bytes.end(), b.begin() + static_cast<std::ptrdiff_t>(at));
+  return b;
+}
+/// A 16-bit word, little-endian (Intel).
+std::vector<std::uint8_t> le16(int v) {
+  return {static_cast<std::uint8_t>(v & 0xff), static_cast<std::uint8_t>((v >> 8) & 0xff)};
+}
+
 /// Data offset of GROUP:PARAM in an Intel file, found by walking the records (test-side code).
 std::size_t find_param(const std::vector<std::uint8_t>& b, const std::string& group,
                        const std::string& name) {
@@ -1009,14 +1020,8 @@ TEST_CASE("corrupt header and parameter section: one FormatError per failure mod
           "[c3d][corrupt]") {
   const auto good = load("c3d-formats/sample_01/Eb015pi.c3d");
   REQUIRE_NOTHROW(read_bytes(good));
-  auto patched = [&](std::size_t at, std::vector<std::uint8_t> bytes) {
-    auto b = good;
-    std::copy(bytes.begin(), bytes.end(), b.begin() + static_cast<std::ptrdiff_t>(at));
-    return b;
-  };
-  auto f16 = [](int v) {
-    return std::vector<std::uint8_t>{static_cast<std::uint8_t>(v & 0xff),
-                                     static_cast<std::uint8_t>((v >> 8) & 0xff)};
+  auto patched = [&](std::size_t at, const std::vector<std::uint8_t>& bytes) {
+    return with_bytes(good, at, bytes);
   };
   auto ff = [](float v) {
     std::vector<std::uint8_t> o(4);
@@ -1034,22 +1039,19 @@ TEST_CASE("corrupt header and parameter section: one FormatError per failure mod
   SECTION("unknown processor") { expect_format_error(patched(512 + 3, {99}), "proc.c3d"); }
   // The header and the parameters both beyond the data: no source of the count fits the file.
   SECTION("frame count beyond the data in the header and POINT:FRAMES") {
-    auto b = patched(8, f16(60000));
-    const std::size_t at = find_param(good, "POINT", "FRAMES");
-    std::copy_n(f16(60000).begin(), 2, b.begin() + static_cast<std::ptrdiff_t>(at + 2));
+    const auto b =
+        with_bytes(patched(8, le16(60000)), find_param(good, "POINT", "FRAMES") + 2, le16(60000));
     const std::string what = expect_format_error(b, "frames.c3d");
     CHECK(what.find("truncated file?") != std::string::npos);
   }
   SECTION("point count beyond the data in the header and POINT:USED") {
-    auto b = patched(2, f16(65535));
-    const std::size_t at = find_param(good, "POINT", "USED");
-    std::copy_n(f16(-1).begin(), 2, b.begin() + static_cast<std::ptrdiff_t>(at + 2));
-    expect_format_error(b, "npts.c3d");
+    expect_format_error(
+        with_bytes(patched(2, le16(65535)), find_param(good, "POINT", "USED") + 2, le16(-1)),
+        "npts.c3d");
   }
   SECTION("data start inside the parameters in the header and POINT:DATA_START") {
-    auto b = patched(16, f16(3));
-    const std::size_t at = find_param(good, "POINT", "DATA_START");
-    std::copy_n(f16(3).begin(), 2, b.begin() + static_cast<std::ptrdiff_t>(at + 2));
+    const auto b =
+        with_bytes(patched(16, le16(3)), find_param(good, "POINT", "DATA_START") + 2, le16(3));
     const std::string what = expect_format_error(b, "ds.c3d");
     CHECK(what.find("inside the parameter section") != std::string::npos);
   }
@@ -1112,14 +1114,8 @@ TEST_CASE(
   const Trial ref = read_bytes(good);
   REQUIRE(ref.warnings.empty());
   REQUIRE(ref.analog.samples.cols() > 0);
-  auto patched = [&](std::size_t at, std::vector<std::uint8_t> bytes) {
-    auto b = good;
-    std::copy(bytes.begin(), bytes.end(), b.begin() + static_cast<std::ptrdiff_t>(at));
-    return b;
-  };
-  auto f16 = [](int v) {
-    return std::vector<std::uint8_t>{static_cast<std::uint8_t>(v & 0xff),
-                                     static_cast<std::uint8_t>((v >> 8) & 0xff)};
+  auto patched = [&](std::size_t at, const std::vector<std::uint8_t>& bytes) {
+    return with_bytes(good, at, bytes);
   };
   auto reads_as_good = [&](const std::vector<std::uint8_t>& b, const std::string& warning,
                            int first_frame) {
@@ -1143,39 +1139,39 @@ TEST_CASE(
     reads_as_good(patched(512 + 2, {1}), "but its records run on to byte", ref.first_frame);
   }
   SECTION("header word 9 inside the parameter section: POINT:DATA_START wins") {
-    reads_as_good(patched(16, f16(5)), "header word 9 says the data start at block 5",
+    reads_as_good(patched(16, le16(5)), "header word 9 says the data start at block 5",
                   ref.first_frame);
   }
   SECTION("header word 2 disagrees with POINT:USED: the parameter wins") {
-    reads_as_good(patched(2, f16(65535)), "header word 2 says 65535 points, POINT:USED says",
+    reads_as_good(patched(2, le16(65535)), "header word 2 says 65535 points, POINT:USED says",
                   ref.first_frame);
   }
   SECTION("POINT:USED too large for the file: the header wins") {
     const std::size_t at = find_param(good, "POINT", "USED");
-    reads_as_good(patched(at + 2, f16(-5)), "POINT:USED says 65531: read", ref.first_frame);
+    reads_as_good(patched(at + 2, le16(-5)), "POINT:USED says 65531: read", ref.first_frame);
   }
   SECTION("header frame range disagrees with POINT:FRAMES: the parameter wins") {
-    reads_as_good(patched(8, f16(60000)), "POINT:FRAMES says " + std::to_string(header_last),
+    reads_as_good(patched(8, le16(60000)), "POINT:FRAMES says " + std::to_string(header_last),
                   ref.first_frame);
   }
   SECTION("header frame range backwards: POINT:FRAMES gives the count") {
-    reads_as_good(patched(6, f16(500)), "are not a range", 500);
+    reads_as_good(patched(6, le16(500)), "are not a range", 500);
   }
   SECTION("header word 3 not channels x samples per frame: the parameters win") {
-    reads_as_good(patched(4, f16(63)), "header word 3 says 63 analog values per frame",
+    reads_as_good(patched(4, le16(63)), "header word 3 says 63 analog values per frame",
                   ref.first_frame);
   }
   SECTION("ANALOG:USED too large for the file: the header wins") {
     const std::size_t at = find_param(good, "ANALOG", "USED");
-    reads_as_good(patched(at + 2, f16(20000)), "ANALOG:USED says 20000 channels", ref.first_frame);
+    reads_as_good(patched(at + 2, le16(20000)), "ANALOG:USED says 20000 channels", ref.first_frame);
   }
   SECTION("a negative record offset: the next record is read where this one ends") {
     const std::size_t at = find_param(good, "POINT", "UNITS");
-    reads_as_good(patched(at - 2, f16(-40)), "its offset word (-40)", ref.first_frame);
+    reads_as_good(patched(at - 2, le16(-40)), "its offset word (-40)", ref.first_frame);
   }
   SECTION("a record offset past the parameter section") {
     const std::size_t at = find_param(good, "POINT", "UNITS");
-    reads_as_good(patched(at - 2, f16(30000)), "its offset word (30000)", ref.first_frame);
+    reads_as_good(patched(at - 2, le16(30000)), "its offset word (30000)", ref.first_frame);
   }
 }
 
