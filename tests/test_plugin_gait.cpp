@@ -420,11 +420,19 @@ FirstFrame movement_first_frame() {
       {1110.5598, 113.1715, 1633.1881}, {1082.5902, 335.8303, 1641.8660},
       {1007.2220, 127.1937, 1219.2629}, {916.3348, 365.3697, 1263.6932},
       {1116.2598, 163.0740, 877.3408},  {1178.6060, 311.0976, 1134.1982}};
-  const double a[kPigAngleCount][3] = {{24.6061, -4.9021, -5.2310}, {24.6061, 4.9021, 5.2310},
-                                       {38.6478, 1.3194, 36.3043},  {48.0113, -4.7198, 36.9179},
-                                       {26.4078, 18.5020, 2.8355},  {86.9686, 54.7089, -7.9041},
-                                       {17.7943, 8.8079, -32.9974}, {13.8159, -0.2622, -1.8035},
-                                       {-86.7155, 5.4916, -5.8133}, {-38.0733, 8.3550, -13.7905}};
+  const double a[kPigAngleCount][3] = {{24.6061, -4.9021, -5.2310},
+                                       {24.6061, 4.9021, 5.2310},
+                                       {38.6478, 1.3194, 36.3043},
+                                       {48.0113, -4.7198, 36.9179},
+                                       {26.4078, 18.5020, 2.8355},
+                                       {86.9686, 54.7089, -7.9041},
+                                       {17.7943, 8.8079, -32.9974},
+                                       {13.8159, -0.2622, -1.8035},
+                                       {-86.7155, 5.4916, -5.8133},
+                                       {-38.0733, 8.3550, -13.7905},
+                                       // AbsAnkleAngle: Vicon's stored values of this frame
+                                       {14.8510, 0, 0},
+                                       {13.8089, 0, 0}};
   for (int i = 0; i < kPigCentreCount; ++i)
     f.centres[i] = Eigen::Vector3d(c[i][0], c[i][1], c[i][2]);
   for (int i = 0; i < kPigAngleCount; ++i) f.angles[i] = Eigen::Vector3d(a[i][0], a[i][1], a[i][2]);
@@ -455,11 +463,19 @@ FirstFrame static_first_frame() {
       {-672.1238, 381.6297, 710.1224},  {-656.7648, 157.6147, 706.1284},
       {-733.4819, 382.1482, 299.4286},  {-726.5601, 135.7360, 284.7375},
       {-747.9814, 395.8582, -101.3843}, {-726.5833, 112.7073, -101.2813}};
-  const double a[kPigAngleCount][3] = {{31.0924, -1.0419, -3.5410}, {31.0924, 1.0419, 3.5410},
-                                       {22.6191, 0.3282, 38.8386},  {21.5209, -3.2677, 40.2765},
-                                       {-4.1730, -5.2404, -8.1876}, {-6.4230, -6.8764, -24.8262},
-                                       {0.9458, 0.0000, -22.7832},  {-1.7368, 0.0000, -8.8700},
-                                       {-88.6610, -1.5336, 4.1456}, {-87.6301, -4.0506, 10.2654}};
+  const double a[kPigAngleCount][3] = {{31.0924, -1.0419, -3.5410},
+                                       {31.0924, 1.0419, 3.5410},
+                                       {22.6191, 0.3282, 38.8386},
+                                       {21.5209, -3.2677, 40.2765},
+                                       {-4.1730, -5.2404, -8.1876},
+                                       {-6.4230, -6.8764, -24.8262},
+                                       {0.9458, 0.0000, -22.7832},
+                                       {-1.7368, 0.0000, -8.8700},
+                                       {-88.6610, -1.5336, 4.1456},
+                                       {-87.6301, -4.0506, 10.2654},
+                                       // AbsAnkleAngle: Vicon's stored values of this frame
+                                       {0.8720, 0, 0},
+                                       {-1.7160, 0, 0}};
   for (int i = 0; i < kPigCentreCount; ++i)
     f.centres[i] = Eigen::Vector3d(c[i][0], c[i][1], c[i][2]);
   for (int i = 0; i < kPigAngleCount; ++i) f.angles[i] = Eigen::Vector3d(a[i][0], a[i][1], a[i][2]);
@@ -583,6 +599,10 @@ SyntheticFrame synthetic_frame(const PigModel& model, const Eigen::Matrix3d& R_p
     }
     const Eigen::Vector3d g = spec_yxz_deg(R_prog.transpose() * Rfoot);
     out.expected[kLFootProgressAngles + i] = Eigen::Vector3d(g[0], s * g[2], -s * g[1]);
+    // The angle between the two long axes, minus 90 (section 12.8).
+    const double z =
+        std::atan2(Rt.col(2).cross(Rfoot.col(2)).norm(), Rt.col(2).dot(Rfoot.col(2))) * 180 / kPi;
+    out.expected[kLAbsAnkleAngle + i] = Eigen::Vector3d(z - 90, 0, 0);
   }
   return out;
 }
@@ -715,20 +735,22 @@ TEST_CASE("a NaN marker makes NaN only the outputs that depend on it", "[plugin_
     for (bool b : f.angle) CHECK(b);
     for (bool b : f.centre) CHECK(b);
   }
-  SECTION("LTOE: left ankle and foot progression") {
+  SECTION("LTOE: left ankle, foot progression and absolute ankle") {
     PigMarkers mk = good;
     mk[kLTOE].x() = kNaN;
     const Finite f = finite_outputs(model, mk);
     for (int a = 0; a < kPigAngleCount; ++a)
-      CHECK(f.angle[a] == (a != kLAnkleAngles && a != kLFootProgressAngles));
+      CHECK(f.angle[a] ==
+            (a != kLAnkleAngles && a != kLFootProgressAngles && a != kLAbsAnkleAngle));
     for (bool b : f.centre) CHECK(b);
   }
-  SECTION("RTIB: right AJC, knee, ankle and foot progression") {
+  SECTION("RTIB: right AJC, knee, ankle, foot progression and absolute ankle") {
     PigMarkers mk = good;
     mk[kRTIB].z() = kNaN;
     const Finite f = finite_outputs(model, mk);
     for (int a = 0; a < kPigAngleCount; ++a)
-      CHECK(f.angle[a] == (a != kRKneeAngles && a != kRAnkleAngles && a != kRFootProgressAngles));
+      CHECK(f.angle[a] == (a != kRKneeAngles && a != kRAnkleAngles && a != kRFootProgressAngles &&
+                           a != kRAbsAnkleAngle));
     for (int c = 0; c < kPigCentreCount; ++c) CHECK(f.centre[c] == (c != kRAJC));
   }
   SECTION("LTHI: the left leg below the hip") {

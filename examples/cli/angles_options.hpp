@@ -28,6 +28,8 @@ struct AnglesOptions {
   std::string ankle = "universal";  ///< already "ball" when --knee is not ball and --ankle absent
   bool stats = false, summary = false, static_trial = false, no_heel = false;
   bool kinetics = false;             ///< --kinetics
+  std::string body = "lower";        ///< --body lower|full
+  bool segments = false;             ///< --segments
   std::string plate_feet;            ///< --plate-feet, empty: every plate Auto
   std::string grf_window = "nexus";  ///< --grf-window nexus|contact
   int threads = 1;

@@ -1,7 +1,8 @@
-// gaitkin angles TRIAL: lower-body Plug-in-Gait angles and joint centres of a trial (C3D, TRC
-// or CSV), written as CSV: frame, time, the ten angles <name>_X,_Y,_Z (deg), then LHJC ...
-// RAJC _X,_Y,_Z (mm). A thin layer over include/gaitkin/pig/ (gaitkin/pig.hpp); --method
-// gom|segment runs in the gom module (cmd_angles_gom.cpp), loaded only then.
+// gaitkin angles TRIAL: Plug-in-Gait angles and joint centres of a trial (C3D, TRC or CSV),
+// written as CSV: frame, time, the twelve lower-body angles <name>_X,_Y,_Z (deg), then LHJC ...
+// RAJC _X,_Y,_Z (mm); --body full and --segments add the upper body and the segments. A thin layer
+// over include/gaitkin/pig/ (gaitkin/pig.hpp); --method gom|segment runs in the gom module
+// (cmd_angles_gom.cpp), loaded only then.
 #include <unistd.h>
 
 #include <algorithm>
@@ -157,6 +158,18 @@ void append_kinetics(const AnglesOptions& a, const PigModel& model, const Trial&
   }
 }
 
+// --body full: says what the trial lacks for the upper body (its outputs are then empty).
+void warn_upper_body(const PigTrialResult& r, std::size_t frames) {
+  if (!r.upper_progression.R_lab_progression.allFinite())
+    std::fprintf(stderr,
+                 "warning: no upper-body progression frame (C7 never valid): head and thorax "
+                 "angles are empty\n");
+  if (frames > 0 && !std::isfinite(r.lengths.head_size_mm))
+    std::fprintf(stderr,
+                 "warning: no frame with both LFHD and RFHD: the head segment and the centre of "
+                 "mass are empty\n");
+}
+
 // The option rules of --method gom|segment that need no model: checked before any reading.
 void check_gom_options(const AnglesOptions& a) {
   refuse_given(a, {"--static-trial", "--summary"}, "goes with --method pig");
@@ -205,6 +218,10 @@ int run_angles(AnglesOptions a) {
     throw UsageError("--kinetics goes with --method pig (Plug-in-Gait's own kinematics)");
   if (a.kinetics && a.static_trial)
     throw UsageError("--kinetics does not go with --static-trial (a static trial has no gait)");
+  if (gom && (a.has("--body") || a.segments))
+    throw UsageError(
+        "--body and --segments go with --method pig (the gom model is the lower "
+        "body's joints only)");
   if (gom) {
 #ifndef GAITKIN_CLI_HAVE_GOM
     throw UsageError("--method " + a.method +
@@ -230,18 +247,28 @@ int run_angles(AnglesOptions a) {
   const PigModel model(m);
   report_defaults(model);
   PigTrialOptions o;
+  o.body = a.body == "full" ? PigBody::Full : PigBody::Lower;
+  o.segments = a.segments;
+  if (o.body == PigBody::Full) report_upper_defaults(model);
   o.subject_prefix = marker_prefix(a, trial);
   o.up = stated_up(a.up);
   if (a.static_trial) o.foot = PigFoot::Static;
   const auto start = std::chrono::steady_clock::now();
   o.keep_frames = a.kinetics;
   PigTrialResult r = pig_run_trial(model, trial, o);
+  const std::size_t segment_col = pig_column_names(o.body).size();
+  const std::size_t segment_columns = r.table.column_count() - segment_col;
+  if (o.body == PigBody::Full) warn_upper_body(r, trial.frame_count());
   if (a.kinetics) append_kinetics(a, model, trial, o, r);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   report_vertical(r.progression.vertical);
   warn_no_progression(r.progression);
-  write_angles(trial, r.table, a.out);
+  if (o.segments)
+    write_angles(trial, r.table, a.out, segment_col, segment_columns, r.bones,
+                 pig_segment_count(o.body));
+  else
+    write_angles(trial, r.table, a.out);
   if (a.stats) {
     const std::size_t n = r.table.row_count();
     std::fprintf(stderr, "angles: %zu frames in %.6f s (%.0f frames/s)\n", n, seconds,
@@ -252,11 +279,14 @@ int run_angles(AnglesOptions a) {
 }
 
 const char* const kAnglesText =
-    "Lower-body Plug-in-Gait (Vicon Nexus 2.6.1) angles and joint centres of TRIAL (.c3d,\n"
-    ".trc or .csv), as CSV: frame,time, then LPelvisAngles ... RFootProgressAngles _X,_Y,_Z\n"
-    "(deg, Vicon's signs), then LHJC RHJC LKJC RKJC LAJC RAJC _X,_Y,_Z (mm); empty cells\n"
-    "where an output is undefined. Measurements from --subject (.vsk or gaitkin JSON), else\n"
-    "from TRIAL's C3D PROCESSING group. A .c3d output is a copy of TRIAL with the angles\n"
+    "Plug-in-Gait (Vicon Nexus 2.6.1) angles and joint centres of TRIAL (.c3d, .trc or\n"
+    ".csv), as CSV: frame,time, then LPelvisAngles ... RFootProgressAngles, LAbsAnkleAngle,\n"
+    "RAbsAnkleAngle _X,_Y,_Z (deg, Vicon's signs), then LHJC RHJC LKJC RKJC LAJC RAJC\n"
+    "_X,_Y,_Z (mm); empty cells where an output is undefined. --body full adds the upper\n"
+    "body: LHeadAngles ... RWristAngles (deg), LSJC RSJC LEJC REJC LWJC RWJC LHND RHND (mm),\n"
+    "CentreOfMass, CentreOfMassFloor (mm); --segments then adds the segments (docs/cli.md).\n"
+    "Measurements from --subject (.vsk or gaitkin JSON), else from TRIAL's C3D PROCESSING\n"
+    "group. A .c3d output is a copy of TRIAL with the angles\n"
     "stored as POINT:ANGLES and the joint centres as points, as Nexus does. --out defaults to\n"
     "'-' (stdout), which is refused when stdout is a terminal (give -o -). With --fill-gaps\n"
     "and --cutoff, TRIAL's markers are gap-filled and low-pass filtered first, as\n"
@@ -285,10 +315,11 @@ const char* const kAnglesText =
 Command add_angles(CLI::App& app) {
   auto o = std::make_shared<AnglesOptions>();
   CLI::App* sub = add_command(
-      app, "angles", "lower-body Plug-in-Gait angles and joint centres of a trial, as CSV",
+      app, "angles", "Plug-in-Gait angles and joint centres of a trial, as CSV",
       "gaitkin angles TRIAL [--subject SUBJECT.vsk|json|c3d] [--static STATIC.c3d]\n"
       "                     [-o|--out angles.csv|angles.c3d|-] [--stats] [--summary]\n"
       "                     [--prefix SUBJECT:] [--up AXIS] [--static-trial]\n"
+      "                     [--body lower|full] [--segments]\n"
       "                     [--kinetics [--plate-feet A,X,..] [--grf-window nexus|contact]]\n"
       "                     [--config pipeline.ini]\n"
       "                     [--fill-gaps MAXFRAMES] [--cutoff HZ [--order N]]",
@@ -318,6 +349,16 @@ Command add_angles(CLI::App& app) {
                 "print frames, min, mean and max per column (stdout, or stderr when the CSV\n"
                 "goes to stdout)");
 
+  sub->add_option("--body", o->body,
+                  "lower (default): the lower body; full: then the upper body's angles and\n"
+                  "joint centres and the whole-body centre of mass")
+      ->type_name("lower|full")
+      ->check(one_of({"lower", "full"}));
+  sub->add_flag("--segments", o->segments,
+                "add the segments PEL ... RTO (with --body full also HED ... RHN) as Vicon's\n"
+                "CSV export: <SEG>_RX,_RY,_RZ (helical vector, deg), _TX,_TY,_TZ (origin),\n"
+                "_SX,_SY,_SZ (size, mm); a .c3d output stores them as the points xxxO,\n"
+                "xxxA, xxxL, xxxP");
   const std::string kinetics = "Kinetics (Plug-in-Gait, force plates)";
   sub->add_flag("--kinetics", o->kinetics,
                 "add the ground reaction, joint forces, moments and powers (needs force plates)")

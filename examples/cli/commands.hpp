@@ -83,6 +83,14 @@ void warn_no_progression(const PigProgression& p);
 /// Writes angles (pig_column_names() layout) as CSV, or as a copy of `trial` with POINT:ANGLES
 /// when `out_path` ends in .c3d.
 void write_angles(const Trial& trial, const Table& t, const std::string& out_path);
+/// write_angles() of a table whose columns from `segment_col` on are pig_run_trial()'s segment
+/// columns: a .c3d output stores the segments as Vicon does, as the points xxxO, xxxA, xxxL,
+/// xxxP (from `bones`, its first `segments` segments), instead of those columns.
+void write_angles(const Trial& trial, const Table& t, const std::string& out_path,
+                  std::size_t segment_col, std::size_t segment_columns,
+                  const std::vector<PigBones>& bones, int segments);
+/// Reports the upper body's measurements that took their default (0).
+void report_upper_defaults(const PigModel& model);
 
 /// The command line as one string, for the GAITKIN group of files gaitkin writes.
 std::string command_line();

@@ -194,6 +194,45 @@ void warn_no_progression(const PigProgression& p) {
                  "progression angles are empty\n");
 }
 
+void report_upper_defaults(const PigModel& model) {
+  if (model.upper_defaulted().empty()) return;
+  std::string list;
+  for (const std::string& d : model.upper_defaulted()) list += (list.empty() ? "" : ", ") + d;
+  std::fprintf(stderr, "Plug-in-Gait upper-body defaults (0) used for: %s\n", list.c_str());
+}
+
+void write_angles(const Trial& trial, const Table& t, const std::string& out_path,
+                  std::size_t segment_col, std::size_t segment_columns,
+                  const std::vector<PigBones>& bones, int segments) {
+  if (io::format_from_path(out_path) != io::TrialFormat::C3d) {
+    write_angles(trial, t, out_path);
+    return;
+  }
+  Table rest = t;  // the table without its segment columns
+  rest.names.erase(rest.names.begin() + static_cast<std::ptrdiff_t>(segment_col),
+                   rest.names.begin() + static_cast<std::ptrdiff_t>(segment_col + segment_columns));
+  rest.columns.erase(
+      rest.columns.begin() + static_cast<std::ptrdiff_t>(segment_col),
+      rest.columns.begin() + static_cast<std::ptrdiff_t>(segment_col + segment_columns));
+  Trial out = trial_with_outputs(trial, rest);
+  const std::size_t frames = trial.frame_count();
+  static const char* const kPoints[4] = {"O", "A", "L", "P"};
+  for (int g = 0; g < segments; ++g)
+    for (int k = 0; k < 4; ++k) {
+      const std::string name = std::string(kPigSegmentNames[g]) + kPoints[k];
+      std::size_t p;
+      if (auto found = out.find(name))
+        p = *found;
+      else
+        p = out.add_point(name, PointKind::ModelOutput, frames, "Plug-in-Gait segment");
+      for (std::size_t f = 0; f < frames && f < bones.size(); ++f) {
+        const PigBoneT<double>& b = bones[f][static_cast<std::size_t>(g)];
+        out.point(f, p) = k == 0 ? b.origin : b.point(k - 1);
+      }
+    }
+  io::write_trial(out, out_path, command_line());
+}
+
 void write_angles(const Trial& trial, const Table& t, const std::string& out_path) {
   if (io::format_from_path(out_path) == io::TrialFormat::C3d)
     io::write_trial(trial_with_outputs(trial, t), out_path, command_line());

@@ -11,3 +11,4 @@
 #include "gaitkin/pig/segment_parameters.hpp"
 #include "gaitkin/pig/static_calibration.hpp"
 #include "gaitkin/pig/trial_runner.hpp"
+#include "gaitkin/pig/upper_body.hpp"

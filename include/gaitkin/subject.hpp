@@ -49,6 +49,15 @@ inline constexpr const char* kLeftStaticPlantFlex = "LeftStaticPlantFlex";    //
 inline constexpr const char* kRightStaticPlantFlex = "RightStaticPlantFlex";  ///< radians
 inline constexpr const char* kLeftStaticRotOff = "LeftStaticRotOff";          ///< radians
 inline constexpr const char* kRightStaticRotOff = "RightStaticRotOff";        ///< radians
+inline constexpr const char* kLeftShoulderOffset = "LeftShoulderOffset";      ///< mm
+inline constexpr const char* kRightShoulderOffset = "RightShoulderOffset";    ///< mm
+inline constexpr const char* kLeftElbowWidth = "LeftElbowWidth";              ///< mm
+inline constexpr const char* kRightElbowWidth = "RightElbowWidth";            ///< mm
+inline constexpr const char* kLeftWristWidth = "LeftWristWidth";              ///< mm
+inline constexpr const char* kRightWristWidth = "RightWristWidth";            ///< mm
+inline constexpr const char* kLeftHandThickness = "LeftHandThickness";        ///< mm
+inline constexpr const char* kRightHandThickness = "RightHandThickness";      ///< mm
+inline constexpr const char* kHeadOffset = "HeadOffset";                      ///< radians
 }  // namespace measurement
 
 /// Measurements by name (case-insensitive, spelled as in a .vsk); a measurement a file does

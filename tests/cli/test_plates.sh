@@ -62,7 +62,7 @@ vsk="$data/vicon-pig/Test.vsk"
 check "angles --kinetics succeeds" '[ $rc -eq 0 ]'
 check "kinetic columns follow the joint centres, left before right" \
   'head -1 kin.csv | grep -q ",RAJC_Z,LGroundReactionForce_X,LGroundReactionForce_Y,LGroundReactionForce_Z,RGroundReactionForce_X," && head -1 kin.csv | grep -q ",LHipPower_Z,RHipPower_X,RHipPower_Y,RHipPower_Z$"'
-check "122 columns" '[ $(head -1 kin.csv | tr , "\n" | wc -l) -eq 122 ]'
+check "128 columns" '[ $(head -1 kin.csv | tr , "\n" | wc -l) -eq 128 ]'
 check "contacts and the windows on stderr" 'grep -q "plate 4  Right frames 737-820  used, ground reaction over frames 719-820" err.txt && grep -q "plate 2  -     frames 861-946  not used: the plate is set Invalid" err.txt'
 # worst |ours - Vicon| / Vicon's range for one column
 worst() { paste -d, <(column "$1" vicon.csv) <(column "$1" kin.csv) | awk -F, '$1!="" && $2!="" { d=$2-$1; if (d<0) d=-d; if (d>e) e=d; if (n==0||$1<lo) lo=$1; if (n==0||$1>hi) hi=$1; n++ } END { printf "%d %g", n, e/(hi-lo) }'; }

@@ -24,6 +24,7 @@
 #include "gaitkin/pig/lower_body.hpp"
 #include "gaitkin/pig/plate_contacts.hpp"
 #include "gaitkin/pig/segment_parameters.hpp"
+#include "gaitkin/pig/segments.hpp"
 #include "gaitkin/pig/trial_runner.hpp"
 #include "gaitkin/side.hpp"
 #include "gaitkin/subject.hpp"
@@ -336,30 +337,6 @@ PigJointKineticsT<Scalar> pig_inverse_dynamics(
   PigKineticsWorkspaceT<Scalar> ws;
   pig_inverse_dynamics(frames, loads, s, out, ws);
   return out;
-}
-
-/// Plug-in-Gait's foot length (mm) in a trial: the mean over its frames of the heel-to-toe
-/// marker distance |HEE - TOE|, less half the marker diameter (Nexus 2.6 computes it in each
-/// trial from that trial's markers; reproduces Vicon's foot segment of Movement_trial and
-/// Static_trial to 1e-5 mm, docs/analysis/kinetics/foot_length.md; pyCGM2's corrected-foot
-/// calibration has the same formula on the static trial's mean markers). NaN when the trial
-/// has no frame with both markers.
-inline double pig_foot_length(const Trial& trial, const PigMarkerIndex& ix, Side side,
-                              double marker_diameter_mm) {
-  const int hee = ix.index[pig_marker(side, PigLegMarker::HEE)];
-  const int toe = ix.index[pig_marker(side, PigLegMarker::TOE)];
-  if (hee < 0 || toe < 0) return std::numeric_limits<double>::quiet_NaN();
-  double sum = 0;
-  std::size_t n = 0;
-  for (std::size_t f = 0; f < trial.frame_count(); ++f) {
-    const Eigen::Vector3d d = trial.point(f, static_cast<std::size_t>(hee)) -
-                              trial.point(f, static_cast<std::size_t>(toe));
-    if (!d.allFinite()) continue;
-    sum += d.norm();
-    ++n;
-  }
-  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
-  return sum / static_cast<double>(n) - marker_diameter_mm / 2.0;
 }
 
 /// Which frames of a contact put its plate's wrench on the foot.

@@ -74,7 +74,7 @@ using PigMarkersT = std::array<Eigen::Matrix<Scalar, 3, 1>, kPigMarkerCount>;
 /// Double-precision PigMarkersT.
 using PigMarkers = PigMarkersT<double>;
 
-/// The ten output angles, indices into PigData::angles_deg.
+/// The twelve output angles, indices into PigData::angles_deg.
 enum PigAngle : int {
   kLPelvisAngles,
   kRPelvisAngles,
@@ -86,13 +86,16 @@ enum PigAngle : int {
   kRAnkleAngles,
   kLFootProgressAngles,
   kRFootProgressAngles,
+  kLAbsAnkleAngle,
+  kRAbsAnkleAngle,
   kPigAngleCount
 };
 
 /// Angle names in PigAngle order, as Vicon labels them.
 inline constexpr const char* kPigAngleNames[kPigAngleCount] = {
-    "LPelvisAngles", "RPelvisAngles", "LHipAngles",   "RHipAngles",          "LKneeAngles",
-    "RKneeAngles",   "LAnkleAngles",  "RAnkleAngles", "LFootProgressAngles", "RFootProgressAngles"};
+    "LPelvisAngles",       "RPelvisAngles",       "LHipAngles",     "RHipAngles",
+    "LKneeAngles",         "RKneeAngles",         "LAnkleAngles",   "RAnkleAngles",
+    "LFootProgressAngles", "RFootProgressAngles", "LAbsAnkleAngle", "RAbsAnkleAngle"};
 
 /// The six joint centres, indices into PigData::centres.
 enum PigCentre : int { kLHJC, kRHJC, kLKJC, kRKJC, kLAJC, kRAJC, kPigCentreCount };
@@ -136,7 +139,20 @@ struct PigSideModel {
   Eigen::Matrix3d R_tibia_untorsion = Eigen::Matrix3d::Identity();
 };
 
-/// The immutable lower-body Plug-in-Gait model of one subject.
+/// One arm's upper-body parameters (docs/plugin_gait_method.md section 12), resolved.
+struct PigArmModel {
+  double shoulder_offset = 0;  ///< mm, as measured (or 0)
+  double elbow_width = 0;      ///< mm
+  double wrist_width = 0;      ///< mm
+  double hand_thickness = 0;   ///< mm
+  double shoulder_delta = 0;   ///< SJC chord offset: ShoulderOffset + marker radius (mm)
+  double elbow_delta = 0;      ///< EJC chord offset: ElbowWidth / 2 + marker radius (mm)
+  double wrist_delta = 0;      ///< WJC offset from the wrist-bar midpoint: WristWidth / 2 + r
+  double hand_delta = 0;       ///< hand centre chord offset: HandThickness / 2 + r (mm)
+};
+
+/// The immutable Plug-in-Gait model of one subject: the lower body, and the upper body's
+/// measurements (pig/upper_body.hpp computes the upper body from them, in the same model).
 ///
 /// Required measurements (InvalidArgument naming the first missing or non-positive one):
 /// LeftLegLength, RightLegLength, InterAsisDistance, Left/RightKneeWidth, Left/RightAnkleWidth.
@@ -147,6 +163,12 @@ struct PigSideModel {
 /// recommendation (section 14), a non-zero ThighRotation or ShankRotation is rejected (its
 /// effect on the chord is unverified), and so is a non-zero TibialTorsion unless
 /// PigOptions::unverified_tibial_torsion is set.
+///
+/// The upper body's measurements are all optional: Left/RightShoulderOffset, ElbowWidth,
+/// WristWidth, HandThickness (mm; absent: 0, as Nexus reads a measurement the subject file
+/// leaves empty, with only the marker radius left of the offset) and HeadOffset (rad; 0).
+/// They are listed by upper_defaulted(), not defaulted(), so that a lower-body user is not
+/// told about measurements the lower body does not use.
 class PigModel {
  public:
   /// Builds and validates the model; throws InvalidArgument as described above.
@@ -222,6 +244,33 @@ class PigModel {
                             axis_rotation(Axis::X, -s * p.static_rot_off);
       p.R_tibia_untorsion = axis_rotation(Axis::Z, -s * p.tibial_torsion);
     }
+    const auto upper = [&](const char* name) {
+      const std::optional<double> v = measurements.get(name);
+      if (!v) {
+        upper_defaulted_.push_back(name);
+        return 0.0;
+      }
+      return *v;
+    };
+    const char* arm_names[2][4] = {
+        {m::kLeftShoulderOffset, m::kLeftElbowWidth, m::kLeftWristWidth, m::kLeftHandThickness},
+        {m::kRightShoulderOffset, m::kRightElbowWidth, m::kRightWristWidth,
+         m::kRightHandThickness}};
+    for (int i = 0; i < 2; ++i) {
+      PigArmModel& a = arms_[i];
+      double* v[4] = {&a.shoulder_offset, &a.elbow_width, &a.wrist_width, &a.hand_thickness};
+      for (int k = 0; k < 4; ++k) {
+        *v[k] = upper(arm_names[i][k]);
+        if (!(*v[k] >= 0.0))
+          detail::throw_expected(std::string("subject measurement '") + arm_names[i][k] + "'",
+                                 "a length >= 0 mm", *v[k]);
+      }
+      a.shoulder_delta = a.shoulder_offset + marker_radius_;
+      a.elbow_delta = a.elbow_width / 2.0 + marker_radius_;
+      a.wrist_delta = a.wrist_width / 2.0 + marker_radius_;
+      a.hand_delta = a.hand_thickness / 2.0 + marker_radius_;
+    }
+    head_offset_ = upper(m::kHeadOffset);
   }
 
   /// One side's resolved parameters.
@@ -241,6 +290,12 @@ class PigModel {
       if (detail::iequals(d, name)) return true;
     return false;
   }
+  /// One arm's resolved upper-body parameters.
+  const PigArmModel& arm(Side s) const noexcept { return arms_[static_cast<int>(s)]; }
+  /// The head offset (rad) about the head's Y axis (docs/plugin_gait_method.md section 12.2).
+  double head_offset() const noexcept { return head_offset_; }
+  /// The upper body's measurements that were absent and took their default (0).
+  const std::vector<std::string>& upper_defaulted() const noexcept { return upper_defaulted_; }
   /// The measurements the model was built from.
   const SubjectMeasurements& measurements() const noexcept { return measurements_; }
   /// The options the model was built with.
@@ -250,8 +305,9 @@ class PigModel {
   SubjectMeasurements measurements_;
   PigOptions options_;
   std::array<PigSideModel, 2> sides_{};
-  double mean_leg_length_ = 0, inter_asis_distance_ = 0, marker_radius_ = 0;
-  std::vector<std::string> defaulted_;
+  std::array<PigArmModel, 2> arms_{};
+  double mean_leg_length_ = 0, inter_asis_distance_ = 0, marker_radius_ = 0, head_offset_ = 0;
+  std::vector<std::string> defaulted_, upper_defaulted_;
 };
 
 // ---- per-frame workspace -----------------------------------------------------------------
@@ -345,7 +401,20 @@ void pig_pelvis_angles(const Eigen::Matrix<Scalar, 3, 3>& R_lab_progression,
   angles[kRPelvisAngles] = Vec(pa[0], -pa[1], pa[2]);
 }
 
-/// One side's hip, knee, ankle and foot progression angles (section 9, Vicon's per-side signs)
+/// AbsAnkleAngle (section 12.8): the 3-D angle between the tibia's and the foot's long (Z)
+/// axes minus 90 deg, in X; Y and Z are 0 as Vicon writes them (NaN with X). The foot is the
+/// one of the ankle angles (corrected in dynamic trials, HEE-TOE in static ones).
+template <typename Scalar>
+Eigen::Matrix<Scalar, 3, 1> pig_abs_ankle_angle(const Eigen::Matrix<Scalar, 3, 3>& R_lab_tibia,
+                                                const Eigen::Matrix<Scalar, 3, 3>& R_lab_foot) {
+  // atan2 form (included_angle()): acos loses half its digits near 0 and 180 deg.
+  const Scalar x = rad_to_deg(included_angle(R_lab_tibia.col(2), R_lab_foot.col(2))) - Scalar(90);
+  const Scalar zero = x - x;  // 0, or NaN with x
+  return Eigen::Matrix<Scalar, 3, 1>(x, zero, zero);
+}
+
+/// One side's hip, knee, ankle, foot progression and absolute ankle angles (section 9, Vicon's
+/// per-side signs)
 /// from the segment orientations: the femur against the pelvis, the untorsioned tibia against
 /// the femur (knee), the foot against the torsioned tibia (ankle) and against the progression
 /// frame. Segment frames from pig_compute_frame() or from any other pose estimate with the same
@@ -370,6 +439,7 @@ void pig_side_angles(Side side, const Eigen::Matrix<Scalar, 3, 3>& R_lab_progres
       Vec(detail::wrap_deg(Scalar(-(a[0] + Scalar(90)))), -s * a[2], -s * a[1]);
   const Vec f = pig_yxz_deg(R_lab_progression, R_lab_foot);
   angles[kLFootProgressAngles + i] = Vec(f[0], s * f[2], -s * f[1]);
+  angles[kLAbsAnkleAngle + i] = pig_abs_ankle_angle(R_lab_tibia, R_lab_foot);
 }
 
 /// Computes one frame: segments, joint centres and the ten angles (sections 2-6, 9), with

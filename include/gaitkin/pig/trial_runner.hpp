@@ -1,7 +1,8 @@
 /// @file pig/trial_runner.hpp
-/// Lower-body Plug-in-Gait over a whole trial: the markers looked up once per trial, the
-/// trial's progression frame (docs/plugin_gait_method.md section 8) and pig_run_trial(), which
-/// runs pig_compute_frame() over every frame into a Table.
+/// Plug-in-Gait over a whole trial: the markers looked up once per trial, the trial's
+/// progression frames (docs/plugin_gait_method.md sections 8 and 12.2) and pig_run_trial(), which
+/// runs pig_compute_frame() (and, for the full body, pig_compute_upper_frame()) over every frame
+/// into a Table.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +20,8 @@
 #include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/pig/joint_centres.hpp"
 #include "gaitkin/pig/lower_body.hpp"
+#include "gaitkin/pig/segments.hpp"
+#include "gaitkin/pig/upper_body.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/travel_direction.hpp"
 #include "gaitkin/trial.hpp"
@@ -77,17 +80,49 @@ struct PigProgression {
   LabVertical vertical;            ///< the lab's vertical, its source and its check
 };
 
+namespace detail {
+/// Copies frame `f` (0-based) of the points `index` names into `out` (NaN for index -1).
+template <std::size_t N>
+void pig_read_points(const Trial& trial, const std::array<int, N>& index, std::size_t f,
+                     std::array<Eigen::Vector3d, N>& out) {
+  const std::size_t n = trial.point_count();
+  const double* base = trial.positions.data() + 3 * f * n;
+  for (std::size_t m = 0; m < N; ++m) {
+    if (index[m] < 0)
+      out[m].setConstant(std::numeric_limits<double>::quiet_NaN());
+    else
+      out[m] = Eigen::Map<const Eigen::Vector3d>(base + 3 * static_cast<std::size_t>(index[m]));
+  }
+}
+
+/// The progression rule of sections 8 and 12.2 on any point: `moving(f)` the point whose travel
+/// decides (LASI, C7), `facing(f)` the segment's forward vector, used over a 10 % block centred
+/// in the trial when the travel is `threshold_mm` or less; snapped in the lab whose vertical is
+/// `up`.
+template <typename Moving, typename Facing>
+PigProgression pig_progression_rule(std::size_t frames, Moving&& moving, Facing&& facing,
+                                    const LabAxis& up, double threshold_mm) {
+  PigProgression out;
+  TravelDirectionOptions opt;
+  opt.min_travel_mm = threshold_mm;
+  opt.horizontal = false;
+  const std::size_t k = std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::lround(0.1 * static_cast<double>(frames))));
+  opt.facing_begin = (frames - std::min(k, frames)) / 2;
+  opt.facing_end = opt.facing_begin + k;
+  const TravelDirection w = travel_direction(frames, moving, facing, opt);
+  if (!w.direction.allFinite()) return out;
+  out.direction = w.direction;
+  out.from_displacement = w.from_travel;
+  out.R_lab_progression = pig_progression_frame(w.direction, up);
+  return out;
+}
+}  // namespace detail
+
 /// Copies frame `f` (0-based) of the markers into `mk` (NaN for a marker the trial lacks).
 inline void pig_read_markers(const Trial& trial, const PigMarkerIndex& ix, std::size_t f,
                              PigMarkers& mk) {
-  const std::size_t n = trial.point_count();
-  const double* base = trial.positions.data() + 3 * f * n;
-  for (int m = 0; m < kPigMarkerCount; ++m) {
-    if (ix.index[m] < 0)
-      mk[m].setConstant(std::numeric_limits<double>::quiet_NaN());
-    else
-      mk[m] = Eigen::Map<const Eigen::Vector3d>(base + 3 * static_cast<std::size_t>(ix.index[m]));
-  }
+  detail::pig_read_points(trial, ix.index, f, mk);
 }
 
 /// The progression frame of a trial (section 8, after the Vicon FAQ "What is the Plug-in Gait
@@ -100,9 +135,7 @@ inline void pig_read_markers(const Trial& trial, const PigMarkerIndex& ix, std::
 inline PigProgression pig_progression(const Trial& trial, const PigMarkerIndex& ix,
                                       double threshold_mm = 800.0,
                                       const LabVerticalOptions& vertical = {}) {
-  PigProgression out;
-  out.vertical = lab_vertical(trial, vertical);
-  const std::size_t n = trial.frame_count();
+  const LabVertical lab = lab_vertical(trial, vertical);
   const auto lasi = [&](std::size_t f) -> Eigen::Vector3d {
     return trial.point(f, static_cast<std::size_t>(ix.index[kLASI]));
   };
@@ -113,20 +146,122 @@ inline PigProgression pig_progression(const Trial& trial, const PigMarkerIndex& 
     const Eigen::Vector3d back = sacr ? mk[kSACR] : sacrum_from_psis(mk[kLPSI], mk[kRPSI]);
     return (mk[kLASI] + mk[kRASI]) / 2.0 - back;
   };
-  TravelDirectionOptions opt;
-  opt.min_travel_mm = threshold_mm;
-  opt.horizontal = false;
-  const std::size_t k =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.1 * static_cast<double>(n))));
-  opt.facing_begin = (n - std::min(k, n)) / 2;
-  opt.facing_end = opt.facing_begin + k;
-  const TravelDirection w = travel_direction(n, lasi, facing, opt);
-  if (!w.direction.allFinite()) return out;
-  out.direction = w.direction;
-  out.from_displacement = w.from_travel;
-  out.R_lab_progression = pig_progression_frame(w.direction, out.vertical.up);
+  PigProgression out =
+      detail::pig_progression_rule(trial.frame_count(), lasi, facing, lab.up, threshold_mm);
+  out.vertical = lab;
   return out;
 }
+
+/// Where each upper-body marker sits in a trial's points; -1 when the trial has no such point.
+struct PigUpperMarkerIndex {
+  std::array<int, kPigUpperMarkerCount> index = absent();
+  /// True when the trial has at least one upper-body marker.
+  bool any() const {
+    for (int i : index)
+      if (i >= 0) return true;
+    return false;
+  }
+
+ private:
+  static std::array<int, kPigUpperMarkerCount> absent() {
+    std::array<int, kPigUpperMarkerCount> a{};
+    a.fill(-1);
+    return a;
+  }
+};
+
+/// Looks the upper-body markers up once per trial (as pig_find_markers()). None is required: a
+/// marker the trial lacks is NaN in every frame, and so is every output that depends on it.
+inline PigUpperMarkerIndex pig_find_upper_markers(const Trial& trial,
+                                                  const std::string& prefix = {}) {
+  PigUpperMarkerIndex ix;
+  for (int m = 0; m < kPigUpperMarkerCount; ++m) {
+    const std::optional<std::size_t> i = trial.find(prefix + kPigUpperMarkerNames[m]);
+    ix.index[m] = i ? static_cast<int>(*i) : -1;
+  }
+  return ix;
+}
+
+/// Copies frame `f` (0-based) of the upper-body markers into `mk` (NaN where absent).
+inline void pig_read_upper_markers(const Trial& trial, const PigUpperMarkerIndex& ix, std::size_t f,
+                                   PigUpperMarkers& mk) {
+  detail::pig_read_points(trial, ix.index, f, mk);
+}
+
+/// The upper body's progression frame (section 12.2): the lower body's rule applied to C7, d =
+/// C7 at its last valid frame - C7 at its first; if |d| > 800 mm the direction is d, else the
+/// mean thorax forward direction (CLAV + STRN)/2 - (C7 + T10)/2 over the frames of a 10 % block
+/// centred in the trial where the four thorax markers are valid; snapped in the lab whose
+/// vertical is `up` (the lower body's, pig_progression()). NaN when C7 is never valid or the
+/// block has no valid frame.
+inline PigProgression pig_upper_progression(const Trial& trial, const PigUpperMarkerIndex& ix,
+                                            const LabAxis& up, double threshold_mm = 800.0) {
+  if (ix.index[kC7] < 0) return PigProgression{};
+  const auto c7 = [&](std::size_t f) -> Eigen::Vector3d {
+    return trial.point(f, static_cast<std::size_t>(ix.index[kC7]));
+  };
+  PigUpperMarkers mk;
+  const auto facing = [&](std::size_t f) -> Eigen::Vector3d {
+    pig_read_upper_markers(trial, ix, f, mk);
+    return (mk[kCLAV] + mk[kSTRN]) / 2.0 - (mk[kC7] + mk[kT10]) / 2.0;
+  };
+  return detail::pig_progression_rule(trial.frame_count(), c7, facing, up, threshold_mm);
+}
+
+/// The per-trial lengths the segments use, each recomputed from the trial itself as Nexus does.
+struct PigTrialLengths {
+  /// Foot length per side [Left, Right] (mm): pig_foot_length().
+  std::array<double, 2> foot_length_mm = {std::numeric_limits<double>::quiet_NaN(),
+                                          std::numeric_limits<double>::quiet_NaN()};
+  /// Head size (mm): pig_head_size().
+  double head_size_mm = std::numeric_limits<double>::quiet_NaN();
+};
+
+namespace detail {
+/// Mean over the frames where both points are valid of |a - b| (mm); NaN when there is none.
+inline double mean_point_distance(const Trial& trial, int a, int b) {
+  if (a < 0 || b < 0) return std::numeric_limits<double>::quiet_NaN();
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < trial.frame_count(); ++f) {
+    const Eigen::Vector3d d =
+        trial.point(f, static_cast<std::size_t>(a)) - trial.point(f, static_cast<std::size_t>(b));
+    if (!d.allFinite()) continue;
+    sum += d.norm();
+    ++n;
+  }
+  return n == 0 ? std::numeric_limits<double>::quiet_NaN() : sum / static_cast<double>(n);
+}
+}  // namespace detail
+
+/// Plug-in-Gait's foot length (mm) in a trial: the mean over its frames of the heel-to-toe
+/// marker distance |HEE - TOE|, less half the marker diameter (Nexus 2.6 computes it in each
+/// trial from that trial's markers; reproduces Vicon's foot segment of Movement_trial and
+/// Static_trial to 1e-5 mm, docs/analysis/kinetics/foot_length.md; pyCGM2's corrected-foot
+/// calibration has the same formula on the static trial's mean markers). NaN when the trial
+/// has no frame with both markers. The foot segment's length in the kinetics and the bones.
+inline double pig_foot_length(const Trial& trial, const PigMarkerIndex& ix, Side side,
+                              double marker_diameter_mm) {
+  return detail::mean_point_distance(trial, ix.index[pig_marker(side, PigLegMarker::HEE)],
+                                     ix.index[pig_marker(side, PigLegMarker::TOE)]) -
+         marker_diameter_mm / 2.0;
+}
+
+/// Plug-in-Gait's head size s (mm) in a trial: 2 (mean over the trial's frames of |LFHD - RFHD|
+/// - the marker diameter) (reproduces Vicon's HED segment of Movement_trial and Static_trial to
+/// 1e-6 mm, docs/analysis/head_size/; pyCGM2's head calibration has the same formula on the
+/// static trial's mean markers). NaN when the trial has no frame with both markers.
+inline double pig_head_size(const Trial& trial, const PigUpperMarkerIndex& ix,
+                            double marker_diameter_mm) {
+  return 2.0 * (detail::mean_point_distance(trial, ix.index[kLFHD], ix.index[kRFHD]) -
+                marker_diameter_mm);
+}
+
+/// Which part of the body pig_run_trial() computes.
+enum class PigBody {
+  Lower,  ///< the lower body (the default)
+  Full,   ///< the lower body, then the upper body where its markers are
+};
 
 /// Options of pig_run_trial().
 struct PigTrialOptions {
@@ -140,6 +275,12 @@ struct PigTrialOptions {
   /// Keep every frame's pig_compute_frame() result in PigTrialResult::frames (segment frames
   /// and joint centres: what pig_run_kinetics() needs, so it need not compute them again).
   bool keep_frames = false;
+  /// PigBody::Full adds the upper body's angles and centres and the whole-body centre of mass
+  /// to the table (pig_column_names()).
+  PigBody body = PigBody::Lower;
+  /// Add the segments (the lower body's, and with PigBody::Full the upper body's) to the table
+  /// in Vicon's CSV form, and keep every frame's in PigTrialResult::bones.
+  bool segments = false;
 };
 
 /// The progression frame pig_run_trial() uses: options.R_lab_progression when given (with the
@@ -163,16 +304,58 @@ struct PigTrialResult {
   Table table;
   PigProgression progression;   ///< the progression frame used
   std::vector<PigData> frames;  ///< every frame's model data, with PigTrialOptions::keep_frames
+  /// PigBody::Full: the upper body's progression frame (from C7; NaN without C7).
+  PigProgression upper_progression;
+  /// PigBody::Full with keep_frames: every frame's upper-body data.
+  std::vector<PigUpperData> upper_frames;
+  /// With PigTrialOptions::segments: every frame's segments (the upper body's NaN for
+  /// PigBody::Lower).
+  std::vector<PigBones> bones;
+  /// The trial's foot lengths and head size (NaN where not computed: the head size for
+  /// PigBody::Lower, both without segments or the full body).
+  PigTrialLengths lengths;
+  /// PigBody::Full: the thorax's C7 and L5 points (thorax frame, mm) the centre of mass uses,
+  /// the means over the trial's frames.
+  Eigen::Vector3d c7_thorax = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d l5_thorax = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
-/// The column names of PigTrialResult::table.
-inline std::vector<std::string> pig_column_names() {
+/// The segments a trial's table holds: the lower body's, or all of them for PigBody::Full.
+inline int pig_segment_count(PigBody body) {
+  return body == PigBody::Full ? kPigSegmentCount : kPigFirstUpperSegment;
+}
+
+/// The column names of PigTrialResult::table: frame, time, the twelve lower-body angles, the six
+/// lower-body joint centres; for PigBody::Full then the fourteen upper-body angles, the eight
+/// upper-body centres (PigUpperAngle, PigUpperCentre order), CentreOfMass and
+/// CentreOfMassFloor, each as `<name>_X,_Y,_Z`; with `segments`, then per segment (PigSegment
+/// order) `<SEG>_RX,_RY,_RZ` (helical vector, deg), `_TX,_TY,_TZ` (origin), `_SX,_SY,_SZ`
+/// (size, mm), as Vicon's CSV export.
+inline std::vector<std::string> pig_column_names(PigBody body = PigBody::Lower,
+                                                 bool segments = false) {
   std::vector<std::string> names = {"frame", "time"};
-  static const char* const kAxes[3] = {"_X", "_Y", "_Z"};
-  for (const char* a : kPigAngleNames)
-    for (const char* x : kAxes) names.push_back(std::string(a) + x);
-  for (const char* c : kPigCentreNames)
-    for (const char* x : kAxes) names.push_back(std::string(c) + x);
+  const auto add = [&](const char* name, const char* const* axes) {
+    for (int x = 0; x < 3; ++x) names.push_back(std::string(name) + axes[x]);
+  };
+  static const char* const kXyz[3] = {"_X", "_Y", "_Z"};
+  for (const char* a : kPigAngleNames) add(a, kXyz);
+  for (const char* c : kPigCentreNames) add(c, kXyz);
+  if (body == PigBody::Full) {
+    for (const char* a : kPigUpperAngleNames) add(a, kXyz);
+    for (const char* c : kPigUpperCentreNames) add(c, kXyz);
+    add("CentreOfMass", kXyz);
+    add("CentreOfMassFloor", kXyz);
+  }
+  if (segments) {
+    static const char* const kR[3] = {"_RX", "_RY", "_RZ"};
+    static const char* const kT[3] = {"_TX", "_TY", "_TZ"};
+    static const char* const kS[3] = {"_SX", "_SY", "_SZ"};
+    for (int g = 0; g < pig_segment_count(body); ++g) {
+      add(kPigSegmentNames[g], kR);
+      add(kPigSegmentNames[g], kT);
+      add(kPigSegmentNames[g], kS);
+    }
+  }
   return names;
 }
 
@@ -188,6 +371,15 @@ inline void pig_store_row(std::vector<std::vector<double>>& col, std::size_t f,
     for (int x = 0; x < 3; ++x) col[c++][f] = centres[j][x];
 }
 
+/// Writes one frame's upper-body angles and centres into row `f`, from column `c` on.
+inline void pig_store_upper_row(std::vector<std::vector<double>>& col, std::size_t f, std::size_t c,
+                                const PigUpperData& up) {
+  for (int a = 0; a < kPigUpperAngleCount; ++a)
+    for (int x = 0; x < 3; ++x) col[c++][f] = up.angles_deg[a][x];
+  for (int j = 0; j < kPigUpperCentreCount; ++j)
+    for (int x = 0; x < 3; ++x) col[c++][f] = up.centres[j][x];
+}
+
 /// Runs the model over every frame of `trial`: markers looked up once (pig_find_markers()),
 /// the progression frame computed once (pig_progression()), then pig_compute_frame() per frame
 /// into preallocated columns.
@@ -197,15 +389,40 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
   const PigMarkerIndex ix = pig_find_markers(trial, options.subject_prefix, options.foot);
   PigTrialResult result;
   result.progression = pig_trial_progression(trial, ix, options);
+  const bool full = options.body == PigBody::Full;
+  const bool bones_needed = full || options.segments;
+  PigUpperMarkerIndex uix;
+  const double diameter = 2.0 * model.marker_radius();
+  if (bones_needed)
+    for (int i = 0; i < 2; ++i)
+      result.lengths.foot_length_mm[static_cast<std::size_t>(i)] =
+          pig_foot_length(trial, ix, i == 0 ? Side::Left : Side::Right, diameter);
+  if (full) {
+    uix = pig_find_upper_markers(trial, options.subject_prefix);
+    result.upper_progression = pig_upper_progression(trial, uix, result.progression.vertical.up);
+    result.lengths.head_size_mm = pig_head_size(trial, uix, diameter);
+  }
   const std::size_t n = trial.frame_count();
-  const std::vector<std::string> names = pig_column_names();
+  const std::vector<std::string> names = pig_column_names(options.body, options.segments);
   result.table.names = names;
   result.table.columns.assign(names.size(), std::vector<double>(n));
   std::vector<std::vector<double>>& col = result.table.columns;
+  const std::size_t upper_col = pig_column_names().size();
+  const std::size_t com_col = upper_col + 3 * (kPigUpperAngleCount + kPigUpperCentreCount);
+  const std::size_t segment_col = pig_column_names(options.body).size();
+  const int segments = pig_segment_count(options.body);
   PigMarkers mk;
+  PigUpperMarkers umk;
   PigData data;
+  PigUpperData up;
+  PigBones bones;
+  std::vector<PigComParts> com;
+  if (full) com.reserve(n);
   if (options.keep_frames) result.frames.reserve(n);
+  if (options.keep_frames && full) result.upper_frames.reserve(n);
+  if (options.segments) result.bones.reserve(n);
   const Eigen::Matrix3d Rprog = result.progression.R_lab_progression;
+  const Eigen::Matrix3d Rup = result.upper_progression.R_lab_progression;
   for (std::size_t f = 0; f < n; ++f) {
     pig_read_markers(trial, ix, f, mk);
     pig_compute_frame(model, data, mk, Rprog, options.foot);
@@ -213,6 +430,50 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
     col[0][f] = trial.frame_number(f);
     col[1][f] = trial.time_since_first_frame(f);
     pig_store_row(col, f, data.angles_deg, data.centres);
+    if (bones_needed)
+      pig_lower_bones(model, data, result.lengths.foot_length_mm, options.foot, bones);
+    if (full) {
+      pig_read_upper_markers(trial, uix, f, umk);
+      pig_compute_upper_frame(model, up, umk, Rup, data.pelvis.R_lab_seg);
+      if (options.keep_frames) result.upper_frames.push_back(up);
+      pig_store_upper_row(col, f, upper_col, up);
+      pig_upper_bones(up, result.lengths.head_size_mm, bones);
+      com.push_back(pig_com_parts(data, up, bones, umk[kC7]));
+    }
+    if (options.segments) {
+      std::size_t c = segment_col;
+      for (int g = 0; g < segments; ++g) {
+        const Eigen::Vector3d r = pig_helical_deg(bones[g].axes);
+        for (int x = 0; x < 3; ++x) col[c++][f] = r[x];
+        for (int x = 0; x < 3; ++x) col[c++][f] = bones[g].origin[x];
+        for (int x = 0; x < 3; ++x) col[c++][f] = bones[g].size;
+      }
+      result.bones.push_back(bones);
+    }
+  }
+  if (full) {
+    // The thorax's C7 and L5 points: their means in the thorax frame over the trial's frames
+    // (section 13.4), then the centre of mass and its projection on the floor in every frame.
+    Eigen::Vector3d c7 = Eigen::Vector3d::Zero(), l5 = Eigen::Vector3d::Zero();
+    std::size_t nc7 = 0, nl5 = 0;
+    for (const PigComParts& p : com) {
+      if (p.c7_thorax.allFinite()) c7 += p.c7_thorax, ++nc7;
+      if (p.l5_thorax.allFinite()) l5 += p.l5_thorax, ++nl5;
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    result.c7_thorax =
+        nc7 ? Eigen::Vector3d(c7 / static_cast<double>(nc7)) : Eigen::Vector3d::Constant(nan);
+    result.l5_thorax =
+        nl5 ? Eigen::Vector3d(l5 / static_cast<double>(nl5)) : Eigen::Vector3d::Constant(nan);
+    const Eigen::Vector3d vertical = result.progression.vertical.up.vector();
+    for (std::size_t f = 0; f < n; ++f) {
+      const Eigen::Vector3d c = pig_centre_of_mass(com[f], result.c7_thorax, result.l5_thorax);
+      const Eigen::Vector3d floor = c - c.dot(vertical) * vertical;
+      for (std::size_t x = 0; x < 3; ++x) {
+        col[com_col + x][f] = c[static_cast<int>(x)];
+        col[com_col + 3 + x][f] = floor[static_cast<int>(x)];
+      }
+    }
   }
   return result;
 }
