@@ -255,3 +255,387 @@ TEST_CASE("CentreOfMass and CentreOfMassFloor against Vicon's", "[upper_body][vi
   CHECK(ec < 0.8);
   CHECK(ef < 0.8);
 }
+
+// ---- synthetic upper body: known poses -> markers -> the same angles -------------------------
+namespace {
+
+Eigen::Matrix3d rot(Axis a, double deg) { return axis_rotation(a, deg * kPi / 180); }
+Eigen::Matrix3d yxz(double a, double b, double c) {
+  return rot(Axis::Y, a) * rot(Axis::X, b) * rot(Axis::Z, c);
+}
+// The test's own YXZ decomposition (docs/plugin_gait_method.md section 0), degrees.
+Eigen::Vector3d spec_yxz_deg(const Eigen::Matrix3d& M) {
+  return Eigen::Vector3d(std::atan2(M(0, 2), M(2, 2)), std::asin(-M(1, 2)),
+                         std::atan2(M(1, 0), M(1, 1))) *
+         (180 / kPi);
+}
+// Deterministic values spread over [lo, hi]: frame k, channel j.
+double pick(double lo, double hi, int k, int j) {
+  const double u = 0.5 + 0.5 * std::sin(12.9898 * (k + 1) + 78.233 * (j + 1) + 0.37 * k * j);
+  return lo + (hi - lo) * u;
+}
+
+struct SyntheticUpper {
+  PigUpperMarkers mk;
+  Eigen::Matrix3d R_pelvis;
+  Eigen::Vector3d angles[kPigUpperAngleCount];
+  Eigen::Vector3d centres[kPigUpperCentreCount];
+};
+
+// Markers placed so that Plug-in-Gait's definitions (section 12) recover known segment poses:
+// each segment from its parent and its joint angles (the output signs of section 12.8
+// inverted), each joint centre from the markers by the inverse of its construction; the
+// two-sided placements (shoulder, elbow, hand markers) are the ones the chord's side rule
+// selects, checked on the way.
+SyntheticUpper synthetic_upper(const PigModel& model, const Eigen::Matrix3d& R_prog,
+                               const Eigen::Vector3d& origin, int k) {
+  SyntheticUpper out;
+  const double r = model.marker_radius();
+  const double tx = pick(-30, 40, k, 0), ty = pick(-20, 20, k, 1), tz = pick(-40, 40, k, 2);
+  const Eigen::Matrix3d T = R_prog * yxz(tx, ty, -tz);
+  out.angles[kLThoraxAngles] = Eigen::Vector3d(tx, ty, tz);
+  out.angles[kRThoraxAngles] = Eigen::Vector3d(tx, -ty, -tz);
+  const double nx = pick(-40, 40, k, 3), ny = pick(-30, 30, k, 4), nz = pick(-60, 60, k, 5);
+  const Eigen::Matrix3d H = T * yxz(-nx, ny, -nz).transpose();  // H^T T = Ry Rx Rz
+  out.angles[kLNeckAngles] = Eigen::Vector3d(nx, ny, nz);
+  out.angles[kRNeckAngles] = Eigen::Vector3d(nx, -ny, -nz);
+  const Eigen::Vector3d h = spec_yxz_deg(R_prog.transpose() * H);
+  out.angles[kLHeadAngles] = Eigen::Vector3d(-h[0], h[1], -h[2]);
+  out.angles[kRHeadAngles] = Eigen::Vector3d(-h[0], -h[1], h[2]);
+  const double sx = pick(-30, 30, k, 6), sy = pick(-25, 25, k, 7), sz = pick(-45, 45, k, 8);
+  out.R_pelvis = T * yxz(-sx, sy, -sz);  // T^T Pel = Ry Rx Rz
+  out.angles[kLSpineAngles] = Eigen::Vector3d(sx, sy, sz);
+  out.angles[kRSpineAngles] = Eigen::Vector3d(sx, -sy, -sz);
+
+  const Eigen::Vector3d O = origin;  // the thorax origin
+  const auto thorax = [&](double x, double y, double z) -> Eigen::Vector3d {
+    return O + T * Eigen::Vector3d(x, y, z);
+  };
+  out.mk[kCLAV] = thorax(r, 0, 0);
+  out.mk[kC7] = thorax(r - 160, 0, 40);
+  out.mk[kSTRN] = thorax(r + 10, 0, -150);
+  out.mk[kT10] = thorax(r - 170, 0, -110);
+  const Eigen::Vector3d F = thorax(40, 0, 250);  // front-head midpoint
+  out.mk[kLFHD] = F + H * Eigen::Vector3d(0, 70, 0);
+  out.mk[kRFHD] = F + H * Eigen::Vector3d(0, -70, 0);
+  out.mk[kLBHD] = F + H * Eigen::Vector3d(-180, 65, 0);
+  out.mk[kRBHD] = F + H * Eigen::Vector3d(-180, -65, 0);
+
+  for (int i = 0; i < 2; ++i) {
+    const Side side = i == 0 ? Side::Left : Side::Right;
+    const double s = side_sign(side);
+    const PigArmModel& p = model.arm(side);
+    const int c = 10 + 10 * i;
+    // Shoulder: XYZ of T^T Hu = Rx(a) Ry(b) Rz(c0); outputs (-b, s a, 180 - s c0).
+    const double fx = pick(-40, 60, k, c), fy = pick(-10, 80, k, c + 1),
+                 fz = pick(-40, 60, k, c + 2);
+    const Eigen::Matrix3d Hu =
+        T * rot(Axis::X, s * fy) * rot(Axis::Y, -fx) * rot(Axis::Z, s * (180 - fz));
+    out.angles[kLShoulderAngles + i] = Eigen::Vector3d(fx, fy, fz);
+    // Elbow flexion from 30 deg: below about 24 deg this wrist-bar placement leaves no elbow
+    // marker position on the chord's side (the arm plane turns with the marker).
+    const double ex = pick(30, 140, k, c + 3);
+    const Eigen::Matrix3d Ra = Hu * rot(Axis::Y, ex);
+    out.angles[kLElbowAngles + i] = Eigen::Vector3d(ex, 0, 0);
+    const double wx = pick(-50, 50, k, c + 4), wy = pick(-20, 20, k, c + 5),
+                 wz = pick(60, 150, k, c + 6);
+    const Eigen::Matrix3d Hn = Ra * yxz(wx, -s * wy, -s * wz);
+    out.angles[kLWristAngles + i] = Eigen::Vector3d(wx, wy, wz);
+
+    // SJC in the thorax's Y-Z plane; SHO ShoulderOffset + r from it, perpendicular to the
+    // origin-SJC line, above it (the wand's side).
+    const Eigen::Vector3d sjc = thorax(0, s * 170, -30);
+    const Eigen::Vector3d d = T * Eigen::Vector3d(0, 30 * s, 170).normalized();
+    const Eigen::Vector3d sho = sjc + p.shoulder_delta * d;
+    out.mk[pig_marker(side, PigArmMarker::SHO)] = sho;
+    const Eigen::Vector3d ejc = sjc - 300 * Hu.col(2);
+    const Eigen::Vector3d wjc = ejc - 250 * Ra.col(2);
+    // The wrist bar along the hand's Y (its direction defines it), its midpoint where the
+    // provisional forearm Y puts the WJC WristWidth/2 + r away.
+    const Eigen::Vector3d xw = i == 0 ? Eigen::Vector3d(-Hn.col(1)) : Eigen::Vector3d(Hn.col(1));
+    const Eigen::Vector3d cv = ejc - wjc;
+    const Eigen::Vector3d cp = cv - cv.dot(xw) * xw;
+    const Eigen::Vector3d e1 = cp.cross(xw).normalized();
+    const Eigen::Vector3d e2 = e1.cross(xw);
+    const double sphi = -s * p.wrist_delta / cp.norm();
+    const Eigen::Vector3d u = std::sqrt(1 - sphi * sphi) * e1 + sphi * e2;
+    const Eigen::Vector3d wri = wjc + s * p.wrist_delta * u;
+    out.mk[pig_marker(side, PigArmMarker::WRA)] = wri + 30 * xw;
+    out.mk[pig_marker(side, PigArmMarker::WRB)] = wri - 30 * xw;
+    // ELB: ElbowWidth/2 + r from the EJC, perpendicular to the humerus, at the angle psi about
+    // it where the EJC lies in the plane of the chord (root of f below, by bisection).
+    const Eigen::Vector3d x_hu = Hu.col(0), y_hu = Hu.col(1);
+    const auto elb_at = [&](double psi) -> Eigen::Vector3d {
+      return ejc + p.elbow_delta * (std::cos(psi) * y_hu + std::sin(psi) * x_hu);
+    };
+    const auto f = [&](double psi) {
+      const Eigen::Vector3d e = elb_at(psi);
+      const Eigen::Vector3d a = sjc - e, b = wri - e, q = ejc - e;
+      return q.dot(a) * a.dot(b) - q.dot(b) * a.squaredNorm();
+    };
+    bool placed = false;
+    const int steps = 720;
+    for (int j = 0; j < steps && !placed; ++j) {
+      double lo = 2 * kPi * j / steps, hi = 2 * kPi * (j + 1) / steps;
+      if ((f(lo) > 0) == (f(hi) > 0)) continue;
+      for (int it = 0; it < 200; ++it) {
+        const double mid = (lo + hi) / 2;
+        ((f(mid) > 0) == (f(lo) > 0) ? lo : hi) = mid;
+      }
+      const Eigen::Vector3d elb = elb_at((lo + hi) / 2);
+      const Eigen::Vector3d n =
+          (sjc - elb).normalized().cross((wri - elb).normalized()).normalized();
+      const Eigen::Vector3d got = chord_joint_centre(
+          Eigen::Vector3d(elb + (i == 0 ? 500 : -500) * n), sjc, elb, p.elbow_delta);
+      if ((got - ejc).norm() < 1e-9) {
+        out.mk[pig_marker(side, PigArmMarker::ELB)] = elb;
+        placed = true;
+      }
+    }
+    REQUIRE(placed);
+    // FIN: HandThickness/2 + r from the hand centre, perpendicular to the hand's Z, in the
+    // plane of WRI, WJC and the hand axis, on the side the chord's rule selects.
+    const Eigen::Vector3d hnd = wjc - 80 * Hn.col(2);
+    const Eigen::Vector3d w = wri - wjc;
+    const Eigen::Vector3d pd = (w - w.dot(Hn.col(2)) * Hn.col(2)).normalized();
+    bool fin_placed = false;
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::Vector3d fin = hnd + sign * p.hand_delta * pd;
+      if ((chord_joint_centre(wri, wjc, fin, p.hand_delta) - hnd).norm() < 1e-9) {
+        out.mk[pig_marker(side, PigArmMarker::FIN)] = fin;
+        fin_placed = true;
+        break;
+      }
+    }
+    REQUIRE(fin_placed);
+    REQUIRE(
+        (chord_joint_centre(
+             Eigen::Vector3d(
+                 O + (i == 0 ? T.col(0).cross(sho - O) : (sho - O).cross(T.col(0))).normalized()),
+             O, sho, p.shoulder_delta) -
+         sjc)
+            .norm() < 1e-9);
+    out.centres[kLSJC + i] = sjc;
+    out.centres[kLEJC + i] = ejc;
+    out.centres[kLWJC + i] = wjc;
+    out.centres[kLHND + i] = hnd;
+  }
+  return out;
+}
+
+SubjectMeasurements synthetic_subject() {
+  SubjectMeasurements m;
+  m.set("LeftLegLength", 900);
+  m.set("RightLegLength", 880);
+  m.set("InterAsisDistance", 260);
+  m.set("LeftKneeWidth", 110);
+  m.set("RightKneeWidth", 104);
+  m.set("LeftAnkleWidth", 72);
+  m.set("RightAnkleWidth", 70);
+  m.set("LeftShoulderOffset", 45);
+  m.set("RightShoulderOffset", 52);
+  m.set("LeftElbowWidth", 84);
+  m.set("RightElbowWidth", 90);
+  m.set("LeftWristWidth", 58);
+  m.set("RightWristWidth", 62);
+  m.set("LeftHandThickness", 28);
+  m.set("RightHandThickness", 33);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("synthetic upper body: every angle and centre comes back, both sides, four directions",
+          "[upper_body][synthetic]") {
+  const double heading = GENERATE(0.0, 90.0, 180.0, 270.0);  // walking +X, +Y, -X, -Y
+  const PigModel model(synthetic_subject());
+  REQUIRE(model.upper_defaulted().size() == 1);  // HeadOffset
+  const Eigen::Matrix3d R_prog = rot(Axis::Z, heading);
+  PigUpperData data;
+  double worst_deg = 0, worst_mm = 0;
+  for (int k = 0; k < 200; ++k) {
+    const SyntheticUpper s = synthetic_upper(
+        model, R_prog, Eigen::Vector3d(100, -50, 1400) + 20.0 * k * R_prog.col(0), k);
+    pig_compute_upper_frame(model, data, s.mk, R_prog, s.R_pelvis);
+    for (int a = 0; a < kPigUpperAngleCount; ++a)
+      for (int x = 0; x < 3; ++x) {
+        const double e = std::abs(wrap180(data.angles_deg[a][x] - s.angles[a][x]));
+        worst_deg = std::max(worst_deg, e);
+        INFO("heading " << heading << " frame " << k << " " << kPigUpperAngleNames[a] << kAxes[x]
+                        << ": got " << data.angles_deg[a][x] << ", expected " << s.angles[a][x]);
+        CHECK(e < 1e-9);
+      }
+    for (int c = 0; c < kPigUpperCentreCount; ++c) {
+      const double e = (data.centres[c] - s.centres[c]).norm();
+      worst_mm = std::max(worst_mm, e);
+      INFO(kPigUpperCentreNames[c]);
+      CHECK(e < 1e-9);
+    }
+  }
+  std::printf("-- synthetic upper body (heading %g): max error %.1e deg, %.1e mm\n", heading,
+              worst_deg, worst_mm);
+}
+
+namespace {
+struct UpperFinite {
+  bool angle[kPigUpperAngleCount];
+  bool centre[kPigUpperCentreCount];
+};
+UpperFinite upper_finite(const PigModel& model, const PigUpperMarkers& mk,
+                         const Eigen::Matrix3d& R_pelvis) {
+  PigUpperData d;
+  pig_compute_upper_frame(model, d, mk, Eigen::Matrix3d::Identity().eval(), R_pelvis);
+  UpperFinite f;
+  for (int a = 0; a < kPigUpperAngleCount; ++a) f.angle[a] = d.angles_deg[a].allFinite();
+  for (int c = 0; c < kPigUpperCentreCount; ++c) f.centre[c] = d.centres[c].allFinite();
+  return f;
+}
+bool is_left(int i) { return i % 2 == 0; }
+}  // namespace
+
+TEST_CASE("a NaN upper-body marker makes NaN only the outputs that depend on it", "[upper_body]") {
+  const PigModel model(synthetic_subject());
+  const SyntheticUpper s =
+      synthetic_upper(model, Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, 1400), 5);
+  {
+    const UpperFinite f = upper_finite(model, s.mk, s.R_pelvis);
+    for (bool b : f.angle) CHECK(b);
+    for (bool b : f.centre) CHECK(b);
+  }
+  const auto expect = [&](int marker, auto angle_nan, auto centre_nan) {
+    PigUpperMarkers mk = s.mk;
+    mk[marker].y() = kNaN;
+    const UpperFinite f = upper_finite(model, mk, s.R_pelvis);
+    for (int a = 0; a < kPigUpperAngleCount; ++a) {
+      INFO(kPigUpperMarkerNames[marker] << " -> " << kPigUpperAngleNames[a]);
+      CHECK(f.angle[a] == !angle_nan(a));
+    }
+    for (int c = 0; c < kPigUpperCentreCount; ++c) {
+      INFO(kPigUpperMarkerNames[marker] << " -> " << kPigUpperCentreNames[c]);
+      CHECK(f.centre[c] == !centre_nan(c));
+    }
+  };
+  SECTION("a head marker: head and neck") {
+    expect(
+        kRBHD,
+        [](int a) {
+          return a == kLHeadAngles || a == kRHeadAngles || a == kLNeckAngles || a == kRNeckAngles;
+        },
+        [](int) { return false; });
+  }
+  SECTION("a thorax marker: everything but the head") {
+    expect(
+        kT10, [](int a) { return a != kLHeadAngles && a != kRHeadAngles; },
+        [](int) { return true; });
+  }
+  SECTION("LSHO: the left arm") {
+    expect(
+        kLSHO, [](int a) { return a >= kLShoulderAngles && is_left(a); },
+        [](int c) { return is_left(c); });
+  }
+  SECTION("RELB: the right arm below the shoulder centre") {
+    expect(
+        kRELB, [](int a) { return a >= kLShoulderAngles && !is_left(a); },
+        [](int c) { return !is_left(c) && c != kRSJC; });
+  }
+  SECTION("LWRB: the left arm below the shoulder centre (the elbow's plane uses the wrist)") {
+    expect(
+        kLWRB, [](int a) { return a >= kLShoulderAngles && is_left(a); },
+        [](int c) { return is_left(c) && c != kLSJC; });
+  }
+  SECTION("RFIN: the right hand only") {
+    expect(
+        kRFIN, [](int a) { return a == kRWristAngles; }, [](int c) { return c == kRHND; });
+  }
+  SECTION("no pelvis: the spine only") {
+    const UpperFinite f = upper_finite(model, s.mk, Eigen::Matrix3d::Constant(kNaN));
+    for (int a = 0; a < kPigUpperAngleCount; ++a)
+      CHECK(f.angle[a] == (a != kLSpineAngles && a != kRSpineAngles));
+  }
+}
+
+TEST_CASE("a trial without upper-body markers still runs the lower body", "[upper_body]") {
+  Trial trial = io::read_c3d(kDir + "Movement_trial.c3d");
+  for (std::string& label : trial.labels)
+    for (const char* m : kPigUpperMarkerNames)
+      if (label == m || label == std::string("Test:") + m) label += "_hidden";
+  const PigModel model(test_vsk());
+  PigTrialOptions o;
+  o.body = PigBody::Full;
+  o.segments = true;
+  const PigTrialResult r = pig_run_trial(model, trial, o);
+  const PigTrialResult lower = pig_run_trial(model, trial);
+  CHECK_FALSE(r.upper_progression.R_lab_progression.allFinite());
+  CHECK(std::isnan(r.lengths.head_size_mm));
+  for (std::size_t c = 0; c < lower.table.column_count(); ++c)
+    CHECK(r.table.columns[c] == lower.table.columns[c]);
+  for (std::size_t c = lower.table.column_count(); c < r.table.column_count(); ++c) {
+    const std::string& name = r.table.names[c];
+    bool lower_segment = false;
+    for (int g = 0; g < kPigFirstUpperSegment; ++g)
+      lower_segment |= name.rfind(std::string(kPigSegmentNames[g]) + "_", 0) == 0;
+    INFO(name);
+    if (lower_segment)
+      CHECK(std::isfinite(r.table.columns[c][100]));
+    else
+      CHECK(std::isnan(r.table.columns[c][100]));
+  }
+}
+
+TEST_CASE("missing upper-body measurements take 0 and are listed apart from the lower body's",
+          "[upper_body]") {
+  SubjectMeasurements m = test_vsk();
+  m.erase("LeftElbowWidth");
+  m.erase("RightHandThickness");
+  const PigModel model(m);
+  REQUIRE(model.upper_defaulted().size() == 2);
+  CHECK(model.upper_defaulted()[0] == "LeftElbowWidth");
+  CHECK(model.upper_defaulted()[1] == "RightHandThickness");
+  CHECK(model.arm(Side::Left).elbow_delta == model.marker_radius());
+  CHECK(model.arm(Side::Right).hand_delta == model.marker_radius());
+  CHECK(model.arm(Side::Left).elbow_delta != PigModel(test_vsk()).arm(Side::Left).elbow_delta);
+  for (const std::string& d : model.defaulted()) CHECK(d != "LeftElbowWidth");
+  m.set("RightWristWidth", -3);
+  CHECK_THROWS_WITH(PigModel(m), Catch::Contains("RightWristWidth"));
+}
+
+TEST_CASE("the upper body's per-frame path makes no heap allocation", "[upper_body]") {
+  const Trial trial = io::read_c3d(kDir + "Movement_trial.c3d");
+  const PigModel model(test_vsk());
+  const PigUpperMarkerIndex ix = pig_find_upper_markers(trial);
+  const Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  PigUpperMarkers mk;
+  PigUpperData data;
+  PigBones bones;
+  double sum = 0;
+  const long allocations = gaitkin::test::count_allocations([&] {
+    for (std::size_t f = 0; f < trial.frame_count(); ++f) {
+      pig_read_upper_markers(trial, ix, f, mk);
+      pig_compute_upper_frame(model, data, mk, R, R);
+      pig_upper_bones(data, 150.0, bones);
+      sum += data.angles_deg[kLShoulderAngles][0] + pig_helical_deg(bones[kLHU].axes)[0];
+    }
+  });
+  CHECK(allocations == 0);
+  CHECK(std::isfinite(sum));
+}
+
+TEST_CASE("the helical vector: the angle over [0, 360) by Shepperd's sign rule", "[upper_body]") {
+  // Rotations about a known axis by known angles: the vector is axis x angle while the
+  // quaternion's w = cos(theta/2) is the largest component, and the other branch (axis x
+  // (angle - 360)) once the axis component is larger and kept positive.
+  const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 2) / 3;
+  for (double deg : {0.0, 30.0, 89.0, 120.0, 170.0, 200.0, 300.0}) {
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(deg * kPi / 180, axis).toRotationMatrix();
+    const Eigen::Vector3d v = pig_helical_deg(R);
+    // The quaternion (cos(t/2), axis sin(t/2)) has components cos(t/2) and (1/3, 2/3, 2/3)
+    // sin(t/2); the largest in magnitude is made positive: when that flips the sign, the same
+    // rotation reads as axis x (t - 360).
+    const double t = deg * kPi / 180, c = std::cos(t / 2), sn = std::sin(t / 2);
+    const double largest = std::abs(c) >= (2.0 / 3.0) * std::abs(sn) ? c : sn;
+    const double expected = largest >= 0 ? deg : deg - 360;
+    INFO(deg << " deg: " << v.transpose());
+    CHECK((v - expected * axis).norm() < 1e-9);
+  }
+  CHECK(pig_helical_deg(Eigen::Matrix3d::Constant(kNaN).eval()).hasNaN());
+}
