@@ -4,7 +4,8 @@
 // baselines: a straightforward loop that looks every marker up by name in every frame, and the
 // rotation-only cost (ten relative rotations and YXZ decompositions per frame); then the
 // kinetics: force plates (against a straightforward per-sample baseline) and the inverse
-// dynamics, the kinematics computed beforehand.
+// dynamics, the kinematics computed beforehand; and the full body (upper-body kernel, whole trial
+// with segments and centre of mass) against a per-frame lookup baseline.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -111,6 +112,85 @@ void BM_rotation_only_ten_angles(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_rotation_only_ten_angles);
+
+// ---- full body: the lower and the upper body's kernels, then the whole trial --------------
+
+struct FullFixture {
+  std::vector<gaitkin::PigUpperMarkers> frames;
+  Eigen::Matrix3d R_up;
+  FullFixture() {
+    const Fixture& fx = fixture();
+    const gaitkin::PigUpperMarkerIndex ix = gaitkin::pig_find_upper_markers(fx.trial);
+    frames.resize(fx.trial.frame_count());
+    for (std::size_t f = 0; f < frames.size(); ++f)
+      gaitkin::pig_read_upper_markers(fx.trial, ix, f, frames[f]);
+    R_up = gaitkin::pig_upper_progression(fx.trial, ix, gaitkin::LabAxis{}).R_lab_progression;
+  }
+};
+
+const FullFixture& full_fixture() {
+  static const FullFixture f;
+  return f;
+}
+
+// The full-body kinematics of one frame: pig_compute_frame() then pig_compute_upper_frame().
+void BM_pig_full_body_frame(benchmark::State& state) {
+  const Fixture& fx = fixture();
+  const FullFixture& ux = full_fixture();
+  gaitkin::PigData data;
+  gaitkin::PigUpperData up;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    gaitkin::pig_compute_frame(fx.model, data, fx.frames[i], fx.R_prog);
+    gaitkin::pig_compute_upper_frame(fx.model, up, ux.frames[i], ux.R_up, data.pelvis.R_lab_seg);
+    benchmark::DoNotOptimize(data.angles_deg[gaitkin::kRFootProgressAngles]);
+    benchmark::DoNotOptimize(up.angles_deg[gaitkin::kRWristAngles]);
+    if (++i == fx.frames.size()) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_pig_full_body_frame);
+
+// The whole trial, full body, with and without the segments (and the centre of mass).
+void BM_pig_run_trial_full(benchmark::State& state) {
+  const Fixture& fx = fixture();
+  gaitkin::PigTrialOptions o;
+  o.body = gaitkin::PigBody::Full;
+  o.segments = state.range(0) != 0;
+  for (auto _ : state) {
+    gaitkin::PigTrialResult r = gaitkin::pig_run_trial(fx.model, fx.trial, o);
+    benchmark::DoNotOptimize(r.table.columns.back().back());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(fx.trial.frame_count()));
+}
+BENCHMARK(BM_pig_run_trial_full)->Arg(0)->Arg(1)->ArgName("segments");
+
+// Baseline: the full body with every marker looked up by name in every frame.
+void BM_baseline_full_body_lookup_per_frame(benchmark::State& state) {
+  const Fixture& fx = fixture();
+  const FullFixture& ux = full_fixture();
+  gaitkin::PigData data;
+  gaitkin::PigUpperData up;
+  gaitkin::PigMarkers mk;
+  gaitkin::PigUpperMarkers umk;
+  std::size_t f = 0;
+  const auto get = [&](const char* name) -> Eigen::Vector3d {
+    const auto p = fx.trial.find(name);
+    return p ? Eigen::Vector3d(fx.trial.point(f, *p))
+             : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  };
+  for (auto _ : state) {
+    for (int m = 0; m < gaitkin::kPigMarkerCount; ++m) mk[m] = get(gaitkin::kPigMarkerNames[m]);
+    for (int m = 0; m < gaitkin::kPigUpperMarkerCount; ++m)
+      umk[m] = get(gaitkin::kPigUpperMarkerNames[m]);
+    gaitkin::pig_compute_frame(fx.model, data, mk, fx.R_prog);
+    gaitkin::pig_compute_upper_frame(fx.model, up, umk, ux.R_up, data.pelvis.R_lab_seg);
+    benchmark::DoNotOptimize(up.angles_deg[gaitkin::kRWristAngles]);
+    if (++f == fx.frames.size()) f = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_baseline_full_body_lookup_per_frame);
 
 }  // namespace
 

@@ -599,7 +599,7 @@ SyntheticFrame synthetic_frame(const PigModel& model, const Eigen::Matrix3d& R_p
     }
     const Eigen::Vector3d g = spec_yxz_deg(R_prog.transpose() * Rfoot);
     out.expected[kLFootProgressAngles + i] = Eigen::Vector3d(g[0], s * g[2], -s * g[1]);
-    // The angle between the two long axes, minus 90 (section 12.8).
+    // The angle between the two long axes, minus 90 (section 16.8).
     const double z =
         std::atan2(Rt.col(2).cross(Rfoot.col(2)).norm(), Rt.col(2).dot(Rfoot.col(2))) * 180 / kPi;
     out.expected[kLAbsAnkleAngle + i] = Eigen::Vector3d(z - 90, 0, 0);

@@ -39,13 +39,14 @@ PigTrialResult run_full(const Trial& trial, PigFoot foot, bool segments = false)
   options.foot = foot;
   options.body = PigBody::Full;
   options.segments = segments;
+  options.keep_frames = segments;
   return pig_run_trial(model, trial, options);
 }
 
 // Max |ours - Vicon| over all frames of every upper-body angle component (deg), and of every
 // upper-body centre against the Vicon bone point that carries it (mm): SJC = xCLO, EJC = xHUO,
 // WJC = xRAO, the hand centre = the midpoint of xHNO and xHNP (docs/plugin_gait_method.md
-// section 12.11).
+// section 16.11).
 struct UpperErrors {
   double angle[kPigUpperAngleCount][3] = {};
   double centre[kPigUpperCentreCount] = {};
@@ -282,8 +283,8 @@ struct SyntheticUpper {
   Eigen::Vector3d centres[kPigUpperCentreCount];
 };
 
-// Markers placed so that Plug-in-Gait's definitions (section 12) recover known segment poses:
-// each segment from its parent and its joint angles (the output signs of section 12.8
+// Markers placed so that Plug-in-Gait's definitions (section 16) recover known segment poses:
+// each segment from its parent and its joint angles (the output signs of section 16.8
 // inverted), each joint centre from the markers by the inverse of its construction; the
 // two-sided placements (shoulder, elbow, hand markers) are the ones the chord's side rule
 // selects, checked on the way.

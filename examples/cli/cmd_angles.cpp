@@ -254,7 +254,8 @@ int run_angles(AnglesOptions a) {
   o.up = stated_up(a.up);
   if (a.static_trial) o.foot = PigFoot::Static;
   const auto start = std::chrono::steady_clock::now();
-  o.keep_frames = a.kinetics;
+  // The kinetics reuse the kept frames; a .c3d output with --segments stores the kept segments.
+  o.keep_frames = a.kinetics || (a.segments && io::format_from_path(a.out) == io::TrialFormat::C3d);
   PigTrialResult r = pig_run_trial(model, trial, o);
   const std::size_t segment_col = pig_column_names(o.body).size();
   const std::size_t segment_columns = r.table.column_count() - segment_col;

@@ -139,7 +139,7 @@ struct PigSideModel {
   Eigen::Matrix3d R_tibia_untorsion = Eigen::Matrix3d::Identity();
 };
 
-/// One arm's upper-body parameters (docs/plugin_gait_method.md section 12), resolved.
+/// One arm's upper-body parameters (docs/plugin_gait_method.md section 16), resolved.
 struct PigArmModel {
   double shoulder_offset = 0;  ///< mm, as measured (or 0)
   double elbow_width = 0;      ///< mm
@@ -292,7 +292,7 @@ class PigModel {
   }
   /// One arm's resolved upper-body parameters.
   const PigArmModel& arm(Side s) const noexcept { return arms_[static_cast<int>(s)]; }
-  /// The head offset (rad) about the head's Y axis (docs/plugin_gait_method.md section 12.2).
+  /// The head offset (rad) about the head's Y axis (docs/plugin_gait_method.md section 16.3).
   double head_offset() const noexcept { return head_offset_; }
   /// The upper body's measurements that were absent and took their default (0).
   const std::vector<std::string>& upper_defaulted() const noexcept { return upper_defaulted_; }
@@ -401,7 +401,7 @@ void pig_pelvis_angles(const Eigen::Matrix<Scalar, 3, 3>& R_lab_progression,
   angles[kRPelvisAngles] = Vec(pa[0], -pa[1], pa[2]);
 }
 
-/// AbsAnkleAngle (section 12.8): the 3-D angle between the tibia's and the foot's long (Z)
+/// AbsAnkleAngle (section 16.8): the 3-D angle between the tibia's and the foot's long (Z)
 /// axes minus 90 deg, in X; Y and Z are 0 as Vicon writes them (NaN with X). The foot is the
 /// one of the ankle angles (corrected in dynamic trials, HEE-TOE in static ones).
 template <typename Scalar>

@@ -5,7 +5,7 @@
 /// helical vector RX RY RZ (deg), the origin TX TY TZ and the size SX SY SZ (mm); and the
 /// whole-body centre of mass from them. The trial constants they need (the foot length, the head
 /// size, the thorax's C7 and L5 points) are pig/trial_runner.hpp's. The rules are
-/// docs/plugin_gait_method.md section 13 (evidence: docs/analysis/segments_com/,
+/// docs/plugin_gait_method.md sections 17 and 18 (evidence: docs/analysis/segments_com/,
 /// docs/analysis/kinetics/foot_length.md, docs/analysis/head_size/).
 #pragma once
 
@@ -71,7 +71,7 @@ struct PigBoneT {
 /// Every segment of one frame.
 using PigBones = std::array<PigBoneT<double>, kPigSegmentCount>;
 
-/// The lower body's segments (section 13.1) from one frame of pig_compute_frame(): PEL (origin
+/// The lower body's segments (section 17.1) from one frame of pig_compute_frame(): PEL (origin
 /// the hip-centre midpoint, size the inter-HJC distance), FE (KJC, |HJC - KJC|), TI (AJC,
 /// |KJC - AJC| - KneeWidth / 5), FO (AJC + (L_f / 169)(-11 A + 11 s L - 120 P), size L_f, the
 /// foot of the angles: corrected, or HEE-TOE in a static trial) and TO (FOO - (L_f / 3) P,
@@ -113,7 +113,7 @@ inline void pig_lower_bones(const PigModel& model, const PigData& data,
   }
 }
 
-/// The upper body's segments (section 13.2) from one frame of pig_compute_upper_frame(): HED
+/// The upper body's segments (section 17.2) from one frame of pig_compute_upper_frame(): HED
 /// (origin front-head midpoint + s (-0.84 X - 0.3 Z), size the head size s), TRX (the thorax
 /// origin, axes X, -Y, -Z: Vicon stores the thorax turned 180 deg about X; size the mean
 /// thorax-origin to SJC distance), CL (SJC, |thorax origin - SJC|), HU (EJC, |SJC - EJC|), RA
@@ -155,7 +155,7 @@ inline void pig_upper_bones(const PigUpperData& up, double head_size_mm, PigBone
   }
 }
 
-/// One frame's share of the whole-body centre of mass (section 13.4) that needs no trial mean:
+/// One frame's share of the whole-body centre of mass (section 18) that needs no trial mean:
 /// the fourteen segments other than the thorax, and the thorax's frame and the two points its
 /// centre of mass is placed between.
 struct PigComParts {
@@ -170,7 +170,7 @@ struct PigComParts {
       Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());  ///< L5, thorax frame
 };
 
-/// L5 (section 13.4): the hip-centre midpoint + 0.925 x the inter-HJC distance along the pelvis
+/// L5 (section 18): the hip-centre midpoint + 0.925 x the inter-HJC distance along the pelvis
 /// Z (the pelvis segment's proximal end; pyCGM2 quotes Vicon's pelvis code with the 0.925).
 inline Eigen::Vector3d pig_l5(const PigBones& bones) {
   const PigBoneT<double>& pel = bones[kPEL];
@@ -229,7 +229,7 @@ inline Eigen::Vector3d pig_centre_of_mass(const PigComParts& p, const Eigen::Vec
 
 /// A rotation as the helical (rotation) vector Vicon's CSV export writes (deg): the unit axis
 /// times the angle, from the quaternion of Shepperd's method with its largest component made
-/// positive, so the angle runs over [0, 360) (section 13.3: the principal angle misses Vicon by
+/// positive, so the angle runs over [0, 360) (section 17.3: the principal angle misses Vicon by
 /// up to 360 deg in 13 of the 19 segments). NaN for a NaN rotation.
 template <typename Scalar>
 Eigen::Matrix<Scalar, 3, 1> pig_helical_deg(const Eigen::Matrix<Scalar, 3, 3>& R) {

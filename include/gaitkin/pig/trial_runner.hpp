@@ -1,6 +1,6 @@
 /// @file pig/trial_runner.hpp
 /// Plug-in-Gait over a whole trial: the markers looked up once per trial, the trial's
-/// progression frames (docs/plugin_gait_method.md sections 8 and 12.2) and pig_run_trial(), which
+/// progression frames (docs/plugin_gait_method.md sections 8 and 16.2) and pig_run_trial(), which
 /// runs pig_compute_frame() (and, for the full body, pig_compute_upper_frame()) over every frame
 /// into a Table.
 #pragma once
@@ -95,7 +95,7 @@ void pig_read_points(const Trial& trial, const std::array<int, N>& index, std::s
   }
 }
 
-/// The progression rule of sections 8 and 12.2 on any point: `moving(f)` the point whose travel
+/// The progression rule of sections 8 and 16.2 on any point: `moving(f)` the point whose travel
 /// decides (LASI, C7), `facing(f)` the segment's forward vector, used over a 10 % block centred
 /// in the trial when the travel is `threshold_mm` or less; snapped in the lab whose vertical is
 /// `up`.
@@ -188,7 +188,7 @@ inline void pig_read_upper_markers(const Trial& trial, const PigUpperMarkerIndex
   detail::pig_read_points(trial, ix.index, f, mk);
 }
 
-/// The upper body's progression frame (section 12.2): the lower body's rule applied to C7, d =
+/// The upper body's progression frame (section 16.2): the lower body's rule applied to C7, d =
 /// C7 at its last valid frame - C7 at its first; if |d| > 800 mm the direction is d, else the
 /// mean thorax forward direction (CLAV + STRN)/2 - (C7 + T10)/2 over the frames of a 10 % block
 /// centred in the trial where the four thorax markers are valid; snapped in the lab whose
@@ -279,7 +279,7 @@ struct PigTrialOptions {
   /// to the table (pig_column_names()).
   PigBody body = PigBody::Lower;
   /// Add the segments (the lower body's, and with PigBody::Full the upper body's) to the table
-  /// in Vicon's CSV form, and keep every frame's in PigTrialResult::bones.
+  /// in Vicon's CSV form; with keep_frames, keep every frame's in PigTrialResult::bones.
   bool segments = false;
 };
 
@@ -308,8 +308,8 @@ struct PigTrialResult {
   PigProgression upper_progression;
   /// PigBody::Full with keep_frames: every frame's upper-body data.
   std::vector<PigUpperData> upper_frames;
-  /// With PigTrialOptions::segments: every frame's segments (the upper body's NaN for
-  /// PigBody::Lower).
+  /// With PigTrialOptions::segments and keep_frames: every frame's segments (the upper body's
+  /// NaN for PigBody::Lower).
   std::vector<PigBones> bones;
   /// The trial's foot lengths and head size (NaN where not computed: the head size for
   /// PigBody::Lower, both without segments or the full body).
@@ -420,7 +420,8 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
   if (full) com.reserve(n);
   if (options.keep_frames) result.frames.reserve(n);
   if (options.keep_frames && full) result.upper_frames.reserve(n);
-  if (options.segments) result.bones.reserve(n);
+  const bool keep_bones = options.segments && options.keep_frames;
+  if (keep_bones) result.bones.reserve(n);
   const Eigen::Matrix3d Rprog = result.progression.R_lab_progression;
   const Eigen::Matrix3d Rup = result.upper_progression.R_lab_progression;
   for (std::size_t f = 0; f < n; ++f) {
@@ -448,12 +449,12 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
         for (int x = 0; x < 3; ++x) col[c++][f] = bones[g].origin[x];
         for (int x = 0; x < 3; ++x) col[c++][f] = bones[g].size;
       }
-      result.bones.push_back(bones);
+      if (keep_bones) result.bones.push_back(bones);
     }
   }
   if (full) {
     // The thorax's C7 and L5 points: their means in the thorax frame over the trial's frames
-    // (section 13.4), then the centre of mass and its projection on the floor in every frame.
+    // (section 18), then the centre of mass and its projection on the floor in every frame.
     Eigen::Vector3d c7 = Eigen::Vector3d::Zero(), l5 = Eigen::Vector3d::Zero();
     std::size_t nc7 = 0, nl5 = 0;
     for (const PigComParts& p : com) {

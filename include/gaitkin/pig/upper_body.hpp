@@ -4,7 +4,7 @@
 /// humeri, radii and hands, the shoulder, elbow and wrist joint centres and the hand centres,
 /// and the fourteen upper-body angles (pig_compute_upper_frame(), no heap allocation).
 ///
-/// The method is docs/plugin_gait_method.md section 12 (reverse-engineered against Vicon's
+/// The method is docs/plugin_gait_method.md section 16 (reverse-engineered against Vicon's
 /// outputs, evidence in docs/analysis/upper_body/); the angle conventions per side are tabulated
 /// in docs/conventions.md. Lengths in mm, angles in degrees at the output.
 #pragma once
@@ -110,13 +110,13 @@ inline constexpr const char* kPigUpperCentreNames[kPigUpperCentreCount] = {
 
 /// Per-frame upper-body results and workspace of pig_compute_upper_frame(): fixed-size, reused
 /// frame after frame. Left = index 0, Right = index 1. Every frame's axes are the documented
-/// ones of docs/plugin_gait_method.md section 12 (the thorax's X forward, Y left, Z up; Vicon
+/// ones of docs/plugin_gait_method.md section 16 (the thorax's X forward, Y left, Z up; Vicon
 /// stores the thorax bone rotated 180 deg about X: pig/segments.hpp).
 template <typename Scalar>
 struct PigUpperDataT {
   using Vec = Eigen::Matrix<Scalar, 3, 1>;
   SegmentFrame<Scalar> head;    ///< origin: the front-head midpoint (LFHD + RFHD) / 2
-  SegmentFrame<Scalar> thorax;  ///< origin CLAV - r X (section 12.4)
+  SegmentFrame<Scalar> thorax;  ///< origin CLAV - r X (section 16.4)
   std::array<SegmentFrame<Scalar>, 2> clavicle;     ///< origin SJC
   std::array<SegmentFrame<Scalar>, 2> humerus;      ///< origin EJC
   std::array<SegmentFrame<Scalar>, 2> radius;       ///< origin WJC
@@ -142,7 +142,7 @@ Eigen::Matrix<Scalar, 3, 1> unit_cross(const Eigen::Matrix<Scalar, 3, 1>& a,
 }
 }  // namespace detail
 
-/// The head frame (section 12.3): X = nrm(front - back head midpoints), Y the part of
+/// The head frame (section 16.3): X = nrm(front - back head midpoints), Y the part of
 /// (left - right midpoints) orthogonal to X, Z = X x Y; then rotated by the head offset about
 /// its Y (R Ry(-offset); the sign is unverified, Vicon's reference has offset 0). Origin: the
 /// front-head midpoint.
@@ -159,7 +159,7 @@ SegmentFrame<Scalar> pig_head_frame(const PigUpperMarkersT<Scalar>& mk, double h
   return f;
 }
 
-/// The thorax frame (section 12.4): Z = nrm((CLAV + C7)/2 - (STRN + T10)/2), X the part of
+/// The thorax frame (section 16.4): Z = nrm((CLAV + C7)/2 - (STRN + T10)/2), X the part of
 /// ((CLAV + STRN)/2 - (C7 + T10)/2) orthogonal to Z, Y = Z x X; origin CLAV - r X.
 template <typename Scalar>
 SegmentFrame<Scalar> pig_thorax_frame(const PigUpperMarkersT<Scalar>& mk, Scalar marker_radius) {
@@ -172,7 +172,7 @@ SegmentFrame<Scalar> pig_thorax_frame(const PigUpperMarkersT<Scalar>& mk, Scalar
   return f;
 }
 
-/// The upper-body angles from the segment orientations (section 12.8, Vicon's per-side signs):
+/// The upper-body angles from the segment orientations (section 16.8, Vicon's per-side signs):
 /// head and thorax against the progression frame, the neck as the thorax in the head, the
 /// spine as the pelvis in the thorax (the proximal segment in the distal one: Vicon's order),
 /// the shoulder as the humerus in the thorax in XYZ order, elbow and wrist in YXZ. `angles`
@@ -213,7 +213,7 @@ void pig_upper_angles(const Eigen::Matrix<Scalar, 3, 3>& R_lab_progression,
 }
 
 /// Computes one frame of the upper body: segments, joint centres and the fourteen angles
-/// (section 12), with no heap allocation. `R_lab_progression` is the upper body's progression
+/// (section 16), with no heap allocation. `R_lab_progression` is the upper body's progression
 /// frame (pig_upper_progression(), from C7); `R_lab_pelvis` the lower body's pelvis
 /// (pig_compute_frame()), used by the spine angles only. A NaN marker makes NaN exactly the
 /// outputs that depend on it: head (the four head markers), thorax (C7, T10, CLAV, STRN), then
@@ -238,13 +238,13 @@ void pig_compute_upper_frame(const PigModel& model, PigUpperDataT<Scalar>& data,
     const Vec& wra = mk[pig_marker(side, PigArmMarker::WRA)];
     const Vec& wrb = mk[pig_marker(side, PigArmMarker::WRB)];
     const Vec& fin = mk[pig_marker(side, PigArmMarker::FIN)];
-    // Shoulder (12.5): the wand is normal to the thorax X and the thorax-origin -> SHO line.
+    // Shoulder (16.5): the wand is normal to the thorax X and the thorax-origin -> SHO line.
     const Vec v = sho - to;
     const Vec wand = i == 0 ? detail::unit_cross<Scalar>(tx, v) : detail::unit_cross<Scalar>(v, tx);
     const Vec sjc = chord_joint_centre(Vec(to + wand), to, sho, Scalar(p.shoulder_delta));
     data.clavicle[i] =
         make_segment_frame(sjc, to - sjc, Axis::Z, i == 0 ? Vec(wand) : Vec(-wand), Axis::Y);
-    // Elbow (12.6): the chord in the plane through SJC-ELB normal to the arm plane, on the
+    // Elbow (16.6): the chord in the plane through SJC-ELB normal to the arm plane, on the
     // normal's side for the left arm and the other side for the right.
     const Vec wri = (wra + wrb) / Scalar(2);
     const Vec n = detail::unit_cross<Scalar>(sjc - elb, wri - elb);
@@ -256,7 +256,7 @@ void pig_compute_upper_frame(const PigModel& model, PigUpperDataT<Scalar>& data,
     data.humerus[i] = make_segment_frame(ejc, sjc - ejc, Axis::Z, ejc - wjc, Axis::X);
     data.radius[i] =
         make_segment_frame(wjc, ejc - wjc, Axis::Z, data.humerus[i].R_lab_seg.col(1), Axis::Y);
-    // Hand (12.7): the centre HandThickness/2 + r from FIN, in the plane of WRI, WJC, FIN.
+    // Hand (16.7): the centre HandThickness/2 + r from FIN, in the plane of WRI, WJC, FIN.
     const Vec hnd = chord_joint_centre(wri, wjc, fin, Scalar(p.hand_delta));
     data.hand[i] = make_segment_frame(hnd, wjc - hnd, Axis::Z,
                                       i == 0 ? Vec(wri - wra) : Vec(wra - wri), Axis::Y);
