@@ -5,6 +5,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -26,6 +28,7 @@ const std::string kVicon = std::string(GAITKIN_TEST_DATA_DIR) + "/vicon-pig/";
 struct Agreement {
   std::size_t both = 0, only_vicon = 0, only_ours = 0;
   double worst_max = 0, worst_rms = 0;  // over the three components, as fractions of the range
+  double zero_max = 0;  // max |ours - Vicon| of a component Vicon holds constant (at 0)
 };
 
 // Our column group `name` (e.g. "LKneeMoment") against the trial's Vicon point of that name.
@@ -51,7 +54,14 @@ Agreement agreement(const Trial& t, const PigKineticsResult& r, const std::strin
       emax = std::max(emax, std::abs(v - ref));
       ++k;
     }
-    if (k == 0 || !(hi > lo)) continue;  // Vicon writes 0 for the X and Y of powers
+    // Vicon writes 0 for the X and Y of powers, and about 1e-15 for the WristMoment's Z (the
+    // moment about the hand's long axis vanishes): a component without a range is checked for
+    // being 0 instead.
+    if (k > 0 && !(hi - lo > 1e-9)) {
+      a.zero_max = std::max(a.zero_max, emax);
+      continue;
+    }
+    if (k == 0) continue;
     a.worst_max = std::max(a.worst_max, emax / (hi - lo));
     a.worst_rms = std::max(a.worst_rms, std::sqrt(e2 / static_cast<double>(k)) / (hi - lo));
   }
@@ -103,6 +113,110 @@ TEST_CASE("Plug-in-Gait kinetics equal Vicon Nexus on Movement_trial", "[kinetic
       const bool ground =
           name.find("Ground") != std::string::npos || name.find("GRF") != std::string::npos;
       if (ground) CHECK(a.worst_max < 1e-6);
+    }
+}
+
+namespace {
+struct FullBodyRun {
+  gaitkin::PigTrialResult kinematics;
+  PigKineticsResult kinetics;
+};
+// The full body's kinematics (kept frames; the thorax's C7 point when given), then the kinetics.
+FullBodyRun full_body_kinetics(const gaitkin::PigModel& model, const Trial& t,
+                               const PigKineticsOptions& o, std::optional<Eigen::Vector3d> c7) {
+  gaitkin::PigTrialOptions to;
+  to.body = gaitkin::PigBody::Full;
+  to.keep_frames = true;
+  to.c7_thorax = c7;
+  FullBodyRun run;
+  run.kinematics = gaitkin::pig_run_trial(model, t, to);
+  run.kinetics =
+      gaitkin::pig_run_kinetics(model, t, gaitkin::io::read_force_plates(t), o, &run.kinematics);
+  return run;
+}
+}  // namespace
+
+TEST_CASE("the upper body's and the trunk's kinetics against Vicon Nexus on Movement_trial",
+          "[kinetics][vicon][upper_body]") {
+  const Trial t = gaitkin::io::read_c3d(kVicon + "Movement_trial.c3d");
+  const gaitkin::PigModel model(gaitkin::io::read_vsk(kVicon + "Test.vsk"));
+  PigKineticsOptions o;
+  o.contacts.feet = {PlateFoot::Auto, PlateFoot::Invalid, PlateFoot::Invalid, PlateFoot::Auto};
+  const FullBodyRun run = full_body_kinetics(model, t, o, std::nullopt);
+  const PigKineticsResult& r = run.kinetics;
+  REQUIRE(r.table.column_count() ==
+          2 + 6 * (gaitkin::kPigKineticCount + gaitkin::kPigUpperKineticCount));
+  // The lower body's columns are those of a lower-body run, bit for bit.
+  const PigKineticsResult lower =
+      gaitkin::pig_run_kinetics(model, t, gaitkin::io::read_force_plates(t), o);
+  for (std::size_t c = 0; c < lower.table.column_count(); ++c) {
+    INFO(lower.table.names[c]);
+    for (std::size_t f = 0; f < t.frame_count(); ++f) {
+      const double a = lower.table.columns[c][f], b = r.table.columns[c][f];
+      CHECK((a == b || (std::isnan(a) && std::isnan(b))));
+    }
+  }
+  // The bar of the lower body (issue 15): RMSE within 0.1 % of each component's range, maximum
+  // within 1 %, on every frame Vicon wrote and no other.
+  for (const char* q : gaitkin::kPigUpperKineticNames)
+    for (const char* side : {"L", "R"}) {
+      const std::string name = std::string(side) + q;
+      INFO(name);
+      const Agreement a = agreement(t, r, name);
+      std::printf("-- %-16s frames %zu, RMSE %.1e, max %.1e of the range\n", name.c_str(), a.both,
+                  a.worst_rms, a.worst_max);
+      CHECK(a.both >= 300);
+      CHECK(a.only_vicon == 0);
+      CHECK(a.only_ours == 0);
+      CHECK(a.zero_max < 1e-9);
+      if (name.find("Neck") != std::string::npos) {
+        // KNOWN MISS (docs/plugin_gait_method.md section 19): the neck joint is the thorax's C7
+        // point, which Nexus places by a rule not identified (section 18); the trial mean of
+        // the C7 marker is 8.1 mm from it. Gated at what that gives; the next case shows the
+        // rest of the chain meets the bar once the point is Nexus's.
+        CHECK(a.worst_rms < 3e-2);
+        CHECK(a.worst_max < 0.12);
+        continue;
+      }
+      CHECK(a.worst_rms < 1e-3);
+      CHECK(a.worst_max < 1e-2);
+    }
+}
+
+TEST_CASE("with Nexus's thorax C7 point the neck kinetics and the centre of mass meet the bar",
+          "[kinetics][vicon][upper_body]") {
+  // The point fitted to Movement_trial's own neck moments and centre of mass (two independent
+  // fits, docs/analysis/segments_com/method.md Q2, Q3): (-133.520, -6.260, -106.756) mm along
+  // Vicon's stored thorax axes (X, -Y, -Z) from the thorax origin, so (-133.520, 6.260,
+  // 106.756) in the documented thorax frame. A diagnostic of the rest of the chain, not a rule:
+  // gaitkin's default is the trial mean (section 18).
+  const Trial t = gaitkin::io::read_c3d(kVicon + "Movement_trial.c3d");
+  const gaitkin::PigModel model(gaitkin::io::read_vsk(kVicon + "Test.vsk"));
+  PigKineticsOptions o;
+  o.contacts.feet = {PlateFoot::Auto, PlateFoot::Invalid, PlateFoot::Invalid, PlateFoot::Auto};
+  const Eigen::Vector3d c7(-133.520, 6.260, 106.756);
+  const FullBodyRun run = full_body_kinetics(model, t, o, c7);
+  const gaitkin::PigTrialResult& kin = run.kinematics;
+  const PigKineticsResult& r = run.kinetics;
+  CHECK(kin.c7_thorax == c7);
+  double com = 0;
+  const std::size_t pc = t.index_of("CentreOfMass");
+  const char* axes[3] = {"_X", "_Y", "_Z"};
+  for (std::size_t f = 0; f < t.frame_count(); ++f)
+    for (int x = 0; x < 3; ++x)
+      com = std::max(com, std::abs(kin.table.column(std::string("CentreOfMass") + axes[x])[f] -
+                                   t.point(f, pc)[x]));
+  std::printf("-- CentreOfMass with Nexus's C7 point: max error %.1e mm\n", com);
+  CHECK(com < 1e-3);
+  for (const char* q : {"NeckForce", "NeckMoment", "NeckPower"})
+    for (const char* side : {"L", "R"}) {
+      const std::string name = std::string(side) + q;
+      INFO(name);
+      const Agreement a = agreement(t, r, name);
+      std::printf("-- %-16s with Nexus's C7 point: RMSE %.1e, max %.1e of the range\n",
+                  name.c_str(), a.worst_rms, a.worst_max);
+      CHECK(a.worst_rms < 1e-3);
+      CHECK(a.worst_max < 1e-2);
     }
 }
 

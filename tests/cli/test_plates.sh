@@ -63,6 +63,22 @@ check "angles --kinetics succeeds" '[ $rc -eq 0 ]'
 check "kinetic columns follow the joint centres, left before right" \
   'head -1 kin.csv | grep -q ",RAJC_Z,LGroundReactionForce_X,LGroundReactionForce_Y,LGroundReactionForce_Z,RGroundReactionForce_X," && head -1 kin.csv | grep -q ",LHipPower_Z,RHipPower_X,RHipPower_Y,RHipPower_Z$"'
 check "128 columns" '[ $(head -1 kin.csv | tr , "\n" | wc -l) -eq 128 ]'
+# --body full --kinetics: the upper body's and the trunk's kinetics after the lower body's.
+"$gk" angles "$mv" --subject "$vsk" --body full --kinetics --plate-feet A,X,X,A -o kinf.csv 2>err.txt; rc=$?
+check "--body full --kinetics: 290 columns, the upper body's kinetics last" \
+  '[ $rc -eq 0 ] && [ $(head -1 kinf.csv | tr , "\n" | wc -l) -eq 290 ] && head -1 kinf.csv | grep -q ",RHipPower_Z,LWristForce_X," && head -1 kinf.csv | grep -q ",RWaistPower_Z$"'
+ucols="LWristForce_Y,RElbowMoment_X,LShoulderMoment_X,RShoulderForce_Z,LWaistMoment_X,RWaistForce_Z,LShoulderPower_Z"
+"$gk" agree "$mv" kinf.csv --columns "$ucols" --format csv > agree_upper.csv
+# RMSE against Vicon's, in each output's units: at most 0.1 % of the ranges (0.11 N/kg, 30 and
+# 183 N.mm/kg, 0.057 W/kg for the arm's outputs; 2614 N.mm/kg and 8.45 N/kg for the waist).
+upper_ok() { awk -F, 'NR==1 { for (i = 1; i <= NF; i++) { if ($i == "rmse") c = i; if ($i == "column") k = i } next }
+                 { lim["LWristForce_Y"] = 1e-4; lim["RElbowMoment_X"] = 0.03; lim["LShoulderMoment_X"] = 0.18;
+                   lim["RShoulderForce_Z"] = 8e-4; lim["LWaistMoment_X"] = 2.6; lim["RWaistForce_Z"] = 8e-3;
+                   lim["LShoulderPower_Z"] = 6e-5
+                   if ($k == "average") next
+                   if (!($k in lim) || $c == "" || $c > lim[$k]) bad = 1; n++ }
+                 END { exit bad || !c || n != 7 }' agree_upper.csv; }
+check "upper-body kinetics equal Vicon's (RMSE within 0.1 % of each range)" upper_ok
 check "contacts and the windows on stderr" 'grep -q "plate 4  Right frames 737-820  used, ground reaction over frames 719-820" err.txt && grep -q "plate 2  -     frames 861-946  not used: the plate is set Invalid" err.txt'
 # worst |ours - Vicon| / Vicon's range for one column
 worst() { paste -d, <(column "$1" vicon.csv) <(column "$1" kin.csv) | awk -F, '$1!="" && $2!="" { d=$2-$1; if (d<0) d=-d; if (d>e) e=d; if (n==0||$1<lo) lo=$1; if (n==0||$1>hi) hi=$1; n++ } END { printf "%d %g", n, e/(hi-lo) }'; }

@@ -281,6 +281,10 @@ struct PigTrialOptions {
   /// Add the segments (the lower body's, and with PigBody::Full the upper body's) to the table
   /// in Vicon's CSV form; with keep_frames, keep every frame's in PigTrialResult::bones.
   bool segments = false;
+  /// PigBody::Full: the thorax's C7 point (thorax frame, mm) for the centre of mass and the neck
+  /// kinetics, instead of the trial mean of the C7 marker (docs/plugin_gait_method.md section
+  /// 18: Nexus's own rule for it is not identified).
+  std::optional<Eigen::Vector3d> c7_thorax;
 };
 
 /// The progression frame pig_run_trial() uses: options.R_lab_progression when given (with the
@@ -462,8 +466,9 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
       if (p.l5_thorax.allFinite()) l5 += p.l5_thorax, ++nl5;
     }
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    result.c7_thorax =
-        nc7 ? Eigen::Vector3d(c7 / static_cast<double>(nc7)) : Eigen::Vector3d::Constant(nan);
+    result.c7_thorax = options.c7_thorax ? *options.c7_thorax
+                       : nc7             ? Eigen::Vector3d(c7 / static_cast<double>(nc7))
+                                         : Eigen::Vector3d::Constant(nan);
     result.l5_thorax =
         nl5 ? Eigen::Vector3d(l5 / static_cast<double>(nl5)) : Eigen::Vector3d::Constant(nan);
     const Eigen::Vector3d vertical = result.progression.vertical.up.vector();
