@@ -26,6 +26,8 @@ option(GAITKIN_BUILD_EXAMPLES "Build the example programs" ${GAITKIN_IS_TOP_LEVE
 option(GAITKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 set(GAITKIN_TEST_CXX_FLAGS "" CACHE STRING
     "Extra compile options for the test programs only, after the build type's (scripts/test.sh: -O1 in its Release pass)")
+set(GAITKIN_CLI_CXX_FLAGS "" CACHE STRING
+    "Extra compile options for the gaitkin command and its gom module only, after the build type's (scripts/test.sh: -O1; scripts/demo.sh clears it)")
 option(GAITKIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(GAITKIN_HEADER_CHECK "Compile every public header in a translation unit of its own" ${GAITKIN_IS_TOP_LEVEL})
 option(GAITKIN_WERROR "Treat warnings as errors on gaitkin's own targets" ${GAITKIN_IS_TOP_LEVEL})

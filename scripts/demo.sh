@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The README's main-job command: installs what is missing, builds Release, and computes the
-# lower-body Plug-in-Gait angles of the bundled Vicon Nexus trial (tests/data/vicon-pig:
+# Plug-in-Gait angles (lower and full body) of the bundled Vicon Nexus trial (tests/data/vicon-pig:
 # Movement_trial.c3d with the subject's Test.vsk), then checks them against Vicon's own outputs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/deps.sh
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DGAITKIN_CLI_CXX_FLAGS= >/dev/null
 cmake --build build/release -j "$(nproc 2>/dev/null || echo 2)" --target gaitkin_cli
 
 gk=build/release/examples/cli/gaitkin
@@ -23,7 +23,8 @@ cols=$(head -1 out/angles.csv | tr ',' '\n' | grep Angles_ | paste -sd, -)
 "$gk" agree "$data/Movement_trial.c3d" out/angles.csv --columns "$cols" --format csv > out/agreement_with_vicon.csv
 worst=$(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
                  $1 != "average" { if ($c > w) w = $c } END { printf "%.2g", w }' out/agreement_with_vicon.csv)
-echo "Against Vicon Nexus's own angles stored in the trial: largest RMSE $worst deg over 30 components"
+n=$(echo "$cols" | tr ',' '\n' | wc -l)
+echo "Against Vicon Nexus's own angles stored in the trial: largest RMSE $worst deg over $n components"
 echo
 echo "== gaitkin angles ... --kinetics: ground reaction, joint forces, moments and powers"
 echo "   (the trial's force plates; Nexus used plates 4 and 1: --plate-feet A,X,X,A)"
@@ -40,6 +41,22 @@ awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
          END { for (k in w) printf "  %-40s %.2g\n", k, w[k] }' out/agreement_kinetics_with_vicon.csv | sort
 echo
 
+echo "== gaitkin angles ... --body full --segments: head, thorax, neck, spine, shoulders, elbows,"
+echo "   wrists, the nineteen segments and the centre of mass"
+"$gk" angles "$data/Movement_trial.c3d" --subject "$data/Test.vsk" --body full --segments \
+  --out out/full_body.csv 2> out/full_body.log
+ucols=$(head -1 out/full_body.csv | tr ',' '\n' | grep -E '^[LR](Head|Thorax|Neck|Spine|Shoulder|Elbow|Wrist)Angles_' | paste -sd, -)
+"$gk" agree "$data/Movement_trial.c3d" out/full_body.csv --columns "$ucols,CentreOfMass_X,CentreOfMass_Y,CentreOfMass_Z" \
+  --format csv > out/agreement_full_body_with_vicon.csv
+awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
+         $1 == "average" { next }
+         $1 ~ /Angles/ { if ($c > a) a = $c; n++ }
+         $1 ~ /CentreOfMass/ { if ($c > m) m = $c }
+         END { printf "Against Vicon: largest RMSE %.2g deg over %d upper-body angle components;\n", a, n;
+               printf "centre of mass RMSE at most %.2g mm (a known miss: docs/plugin_gait.md)\n", m }' \
+  out/agreement_full_body_with_vicon.csv
+echo
+
 echo "== the same trial by global optimisation with joint constraints (Lu & O'Connor 1999),"
 echo "   the model calibrated on $data/Static_trial.c3d"
 if "$gk" angles "$data/Movement_trial.c3d" --subject "$data/Test.vsk" --static "$data/Static_trial.c3d" \
@@ -53,7 +70,8 @@ else
   echo "(skipped: $(tail -1 out/angles_gom.log))"
 fi
 echo
-echo "demo: angles and joint centres: out/angles.csv (frame,time, ten angles _X,_Y,_Z, six joint centres)"
+echo "demo: angles and joint centres: out/angles.csv (frame,time, twelve angles _X,_Y,_Z, six joint centres)"
+echo "demo: the full body and its segments: out/full_body.csv, agreement out/agreement_full_body_with_vicon.csv"
 echo "demo: the same by global optimisation: out/angles_gom.csv, agreement out/agreement_gom_with_vicon.csv"
 echo "demo: agreement with Vicon per angle: out/agreement_with_vicon.csv"
 echo "demo: kinetics (ground reaction, joint forces, moments, powers): out/kinetics.csv, agreement out/agreement_kinetics_with_vicon.csv"

@@ -21,11 +21,12 @@ if command -v clang-format >/dev/null 2>&1; then
 fi
 
 echo "== Release build (tests, CLI, examples, header check; benchmarks: scripts/bench.sh)"
-# The test programs at -O1 (docs/performance.md, "The test command": half their -O3 compile
-# time, three minutes of CPU); the library's -O3 code runs in the command line's end-to-end
-# tests and the examples, which keep the Release flags.
+# The test programs and the gaitkin command at -O1 (docs/performance.md, "The test run itself":
+# half their -O3 compile time, about five minutes of CPU); the library's -O3 code runs in the
+# examples here, and in scripts/demo.sh and the benchmarks, which keep the Release flags.
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DGAITKIN_BUILD_BENCHMARKS=OFF -DGAITKIN_HEADER_CHECK=ON -DGAITKIN_TEST_CXX_FLAGS=-O1
+  -DGAITKIN_BUILD_BENCHMARKS=OFF -DGAITKIN_HEADER_CHECK=ON -DGAITKIN_TEST_CXX_FLAGS=-O1 \
+  -DGAITKIN_CLI_CXX_FLAGS=-O1
 cmake --build build/release -j "$jobs"
 (cd build/release && ctest --output-on-failure -j "$jobs") || status=1
 

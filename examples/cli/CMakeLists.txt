@@ -48,6 +48,16 @@ if(GAITKIN_HAVE_CERES)
   add_dependencies(gaitkin_cli gaitkin_cli_gom)
 endif()
 
+# scripts/test.sh builds the command at -O1 (docs/performance.md, "The test run itself": half
+# its -O3 compile time); scripts/demo.sh and an install keep the build type's flags.
+if(GAITKIN_CLI_CXX_FLAGS)
+  separate_arguments(_cli_flags UNIX_COMMAND "${GAITKIN_CLI_CXX_FLAGS}")
+  target_compile_options(gaitkin_cli PRIVATE ${_cli_flags})
+  if(TARGET gaitkin_cli_gom)
+    target_compile_options(gaitkin_cli_gom PRIVATE ${_cli_flags})
+  endif()
+endif()
+
 if(GAITKIN_INSTALL)
   install(TARGETS gaitkin_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   if(GAITKIN_HAVE_CERES)
