@@ -26,6 +26,11 @@ option(GAITKIN_BUILD_EXAMPLES "Build the example programs" ${GAITKIN_IS_TOP_LEVE
 option(GAITKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 set(GAITKIN_TEST_CXX_FLAGS "" CACHE STRING
     "Extra compile options for the test programs only, after the build type's (scripts/test.sh: -O1 in its Release pass)")
+option(GAITKIN_BUILD_PYTHON
+       "Build the gaitkin Python package (pybind11) when Python and pybind11 are found"
+       ${GAITKIN_IS_TOP_LEVEL})
+set(GAITKIN_PYTHON_CXX_FLAGS "" CACHE STRING
+    "Extra compile options for the Python extension only (scripts/test.sh: -O1)")
 set(GAITKIN_CLI_CXX_FLAGS "" CACHE STRING
     "Extra compile options for the gaitkin command and its gom module only, after the build type's (scripts/test.sh: -O1; scripts/demo.sh clears it)")
 option(GAITKIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
@@ -114,6 +119,9 @@ if(GAITKIN_BUILD_CLI)
 endif()
 if(GAITKIN_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(GAITKIN_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(GAITKIN_BUILD_TESTS)
   add_subdirectory(tests)

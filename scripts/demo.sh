@@ -6,7 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 bash scripts/deps.sh
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DGAITKIN_CLI_CXX_FLAGS= >/dev/null
+py=/usr/bin/python3
+[ -x "$py" ] || py=$(command -v python3)
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DGAITKIN_CLI_CXX_FLAGS= \
+  -DGAITKIN_PYTHON_CXX_FLAGS= -DPython3_EXECUTABLE="$py" >/dev/null
 cmake --build build/release -j "$(nproc 2>/dev/null || echo 2)" --target gaitkin_cli
 
 gk=build/release/examples/cli/gaitkin
@@ -70,6 +73,14 @@ else
   echo "(skipped: $(tail -1 out/angles_gom.log))"
 fi
 echo
+echo "== the same from Python (examples/python/plugin_gait_example.py, import gaitkin)"
+if cmake --build build/release -j "$(nproc 2>/dev/null || echo 2)" --target gaitkin_python >/dev/null 2>&1; then
+  PYTHONPATH=build/release/python "$py" examples/python/plugin_gait_example.py tests/data
+else
+  echo "(skipped: the Python package is not configured; bash scripts/deps.sh installs what it needs)"
+fi
+echo
+
 echo "demo: angles and joint centres: out/angles.csv (frame,time, twelve angles _X,_Y,_Z, six joint centres)"
 echo "demo: the full body and its segments: out/full_body.csv, agreement out/agreement_full_body_with_vicon.csv"
 echo "demo: the same by global optimisation: out/angles_gom.csv, agreement out/agreement_gom_with_vicon.csv"

@@ -13,6 +13,9 @@ GAITKIN_PACKAGES=(
   libcli11-dev       # the gaitkin command's parser (CLI11)
   libbenchmark-dev   # benchmarks/
   clang-format       # the style check
+  python3-dev pybind11-dev      # the Python package (python/)
+  python3-numpy python3-pytest  # its tests
+  python3-scipy                 # its tests and benchmark compare with scipy
 )
 
 missing=()

@@ -24,13 +24,18 @@ echo "== Release build (tests, CLI, examples, header check; benchmarks: scripts/
 # The test programs and the gaitkin command at -O1 (docs/performance.md, "The test run itself":
 # half their -O3 compile time, about five minutes of CPU); the library's -O3 code runs in the
 # examples here, and in scripts/demo.sh and the benchmarks, which keep the Release flags.
+# The Python package (python/) for the distribution's interpreter, whose numpy, scipy and pytest
+# scripts/deps.sh installs (another python3 first on PATH, e.g. pyenv's, lacks them); its
+# extension at -O1 as well (the speed figures come from scripts/bench_python.sh, at -O3).
+py=/usr/bin/python3
+[ -x "$py" ] || py=$(command -v python3)
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DGAITKIN_BUILD_BENCHMARKS=OFF -DGAITKIN_HEADER_CHECK=ON -DGAITKIN_TEST_CXX_FLAGS=-O1 \
-  -DGAITKIN_CLI_CXX_FLAGS=-O1
+  -DGAITKIN_CLI_CXX_FLAGS=-O1 -DGAITKIN_PYTHON_CXX_FLAGS=-O1 -DPython3_EXECUTABLE="$py"
 cmake --build build/release -j "$jobs"
 (cd build/release && ctest --output-on-failure -j "$jobs") || status=1
 
-echo "== Sanitizer build (ASan + UBSan, -O0 (-O1 for the IR tracker's test): the library's tests, not the ceres::Jet ones nor gom's Plug-in-Gait model; no CLI, benchmarks or examples)"
+echo "== Sanitizer build (ASan + UBSan, -O0 (-O1 for the IR tracker's test): the library's tests, not the ceres::Jet ones nor gom's Plug-in-Gait model; no CLI, Python package, benchmarks or examples)"
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 # Debug keeps assertions on; its default -g is replaced by -g1 (line tables only: a third less
 # compile time and a quarter of the object size of full debug information, same stack traces).
@@ -39,7 +44,7 @@ san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-poin
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 \
   -DCMAKE_CXX_FLAGS="-O0 $san" -DCMAKE_EXE_LINKER_FLAGS="$san" \
   -DGAITKIN_BUILD_BENCHMARKS=OFF -DGAITKIN_BUILD_EXAMPLES=OFF -DGAITKIN_HEADER_CHECK=OFF \
-  -DGAITKIN_BUILD_CLI=OFF -DGAITKIN_SANITIZE=ON
+  -DGAITKIN_BUILD_CLI=OFF -DGAITKIN_BUILD_PYTHON=OFF -DGAITKIN_SANITIZE=ON
 cmake --build build/sanitize -j "$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

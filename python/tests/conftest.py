@@ -1,0 +1,34 @@
+# Shared fixtures of the Python package's tests: the bundled data and the gaitkin command.
+import os
+import pathlib
+
+import pytest
+
+HERE = pathlib.Path(__file__).resolve().parent
+DATA = pathlib.Path(os.environ.get("GAITKIN_TEST_DATA_DIR", HERE.parent.parent / "tests" / "data"))
+VICON = DATA / "vicon-pig"
+
+
+@pytest.fixture(scope="session")
+def data():
+    return DATA
+
+
+@pytest.fixture(scope="session")
+def vicon():
+    return VICON
+
+
+@pytest.fixture(scope="session")
+def cli():
+    path = os.environ.get("GAITKIN_CLI", "")
+    if not path:
+        pytest.skip("the gaitkin command was not built (GAITKIN_CLI unset)")
+    return path
+
+
+@pytest.fixture(scope="session")
+def movement():
+    import gaitkin
+
+    return gaitkin.read_trial(str(VICON / "Movement_trial.c3d"))
