@@ -15,7 +15,8 @@ set(gen_args -G "${GENERATOR}")
 if(MODE STREQUAL "find_package")
   run(${CMAKE_COMMAND} ${gen_args} -S "${SOURCE_DIR}" -B "${WORK_DIR}/gaitkin-build"
       -DCMAKE_INSTALL_PREFIX=${WORK_DIR}/prefix -DGAITKIN_BUILD_TESTS=OFF
-      -DGAITKIN_BUILD_CLI=OFF -DGAITKIN_BUILD_EXAMPLES=OFF -DGAITKIN_HEADER_CHECK=OFF)
+      -DGAITKIN_BUILD_CLI=OFF -DGAITKIN_BUILD_EXAMPLES=OFF -DGAITKIN_HEADER_CHECK=OFF
+      -DGAITKIN_BUILD_PYTHON=OFF)
   run(${CMAKE_COMMAND} --install "${WORK_DIR}/gaitkin-build")
   run(${CMAKE_COMMAND} ${gen_args} -S "${SOURCE_DIR}/tests/consumer" -B "${WORK_DIR}/consumer-build"
       -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix -DGAITKIN_CONSUMER_MODE=find_package)
