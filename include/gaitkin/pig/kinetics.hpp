@@ -353,7 +353,7 @@ void pig_inverse_dynamics(const std::vector<PigDataT<Scalar>>& frames,
       const PigDataT<Scalar>& d = frames[f];
       const Vec joint[3] = {d.centres[kLAJC + side], d.centres[kLKJC + side],
                             d.centres[kLHJC + side]};
-      detail::WrenchT<Scalar> distal;  // what the segment below exerts on the next one up
+      detail::WrenchT<Scalar> distal{Vec::Zero(), Vec::Zero(), Vec::Zero()};  // from below
       bool ok = true;
       Vec F_joint[3], M_joint[3];
       for (int seg = 0; seg < 3 && ok; ++seg) {
@@ -640,7 +640,7 @@ void pig_upper_inverse_dynamics(const std::vector<PigDataT<Scalar>>& lower,
       const Side sd = side == 0 ? Side::Left : Side::Right;
       const Vec joints[3] = {u.centres[kLWJC + side], u.centres[kLEJC + side],
                              u.centres[kLSJC + side]};
-      detail::WrenchT<Scalar> w;
+      detail::WrenchT<Scalar> w{Vec::Zero(), Vec::Zero(), Vec::Zero()};
       for (int k = 0; k < 3; ++k) {
         const int seg = 3 * side + k;
         w = step(seg, f, arm[k], false, &w, k == 0 ? 0 : 1, joints[k]);
