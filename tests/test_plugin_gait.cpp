@@ -23,6 +23,7 @@ using namespace gaitkin;
 // The per-frame path must not allocate: every allocation is counted (checked below).
 #include "support/count_allocations.hpp"
 #include "support/rotated_trial.hpp"
+#include "support/vicon_outputs.hpp"
 
 namespace {
 
@@ -30,11 +31,7 @@ const std::string kDir = std::string(GAITKIN_TEST_DATA_DIR) + "/vicon-pig/";
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 
-double wrap180(double d) {
-  while (d > 180) d -= 360;
-  while (d <= -180) d += 360;
-  return d;
-}
+using gaitkin::test::wrap180;
 
 // The test's own elementary rotations (docs/plugin_gait_method.md section 0), in degrees.
 Eigen::Matrix3d rx(double deg) {
@@ -74,16 +71,9 @@ ViconErrors compare_with_vicon(const Trial& trial, const PigTrialResult& r) {
   REQUIRE(r.table.row_count() == n);
   const char* axes[3] = {"_X", "_Y", "_Z"};
   for (int a = 0; a < kPigAngleCount; ++a) {
-    const std::size_t p = trial.index_of(kPigAngleNames[a]);
-    for (int x = 0; x < 3; ++x) {
-      const auto& col = r.table.column(std::string(kPigAngleNames[a]) + axes[x]);
-      for (std::size_t f = 0; f < n; ++f) {
-        const double vicon = trial.point(f, p)[x];
-        REQUIRE(std::isfinite(vicon));
-        REQUIRE(std::isfinite(col[f]));
-        e.angle[a][x] = std::max(e.angle[a][x], std::abs(wrap180(col[f] - vicon)));
-      }
-    }
+    const std::array<double, 3> m =
+        gaitkin::test::max_angle_error(trial, r.table, kPigAngleNames[a]);
+    for (int x = 0; x < 3; ++x) e.angle[a][x] = m[static_cast<std::size_t>(x)];
   }
   const char* bones[kPigCentreCount] = {"LFEP", "RFEP", "LFEO", "RFEO", "LTIO", "RTIO"};
   for (int c = 0; c < kPigCentreCount; ++c) {

@@ -17,6 +17,7 @@
 using namespace gaitkin;
 
 #include "support/count_allocations.hpp"
+#include "support/vicon_outputs.hpp"
 
 namespace {
 
@@ -25,11 +26,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = 3.14159265358979323846;
 const char* const kAxes[3] = {"_X", "_Y", "_Z"};
 
-double wrap180(double d) {
-  while (d > 180) d -= 360;
-  while (d <= -180) d += 360;
-  return d;
-}
+using gaitkin::test::wrap180;
 
 SubjectMeasurements test_vsk() { return io::read_vsk(kDir + "Test.vsk"); }
 
@@ -57,16 +54,9 @@ UpperErrors compare_upper(const Trial& trial, const PigTrialResult& r) {
   const std::size_t n = trial.frame_count();
   REQUIRE(r.table.row_count() == n);
   for (int a = 0; a < kPigUpperAngleCount; ++a) {
-    const std::size_t p = trial.index_of(kPigUpperAngleNames[a]);
-    for (int x = 0; x < 3; ++x) {
-      const auto& col = r.table.column(std::string(kPigUpperAngleNames[a]) + kAxes[x]);
-      for (std::size_t f = 0; f < n; ++f) {
-        const double vicon = trial.point(f, p)[x];
-        REQUIRE(std::isfinite(vicon));
-        REQUIRE(std::isfinite(col[f]));
-        e.angle[a][x] = std::max(e.angle[a][x], std::abs(wrap180(col[f] - vicon)));
-      }
-    }
+    const std::array<double, 3> m =
+        gaitkin::test::max_angle_error(trial, r.table, kPigUpperAngleNames[a]);
+    for (int x = 0; x < 3; ++x) e.angle[a][x] = m[static_cast<std::size_t>(x)];
   }
   const char* bones[6] = {"LCLO", "RCLO", "LHUO", "RHUO", "LRAO", "RRAO"};
   for (int c = 0; c < kPigUpperCentreCount; ++c) {
