@@ -52,12 +52,7 @@ Eigen::Matrix3d rz(double deg) {
   R << c, -s, 0, s, c, 0, 0, 0, 1;
   return R;
 }
-// Independent YXZ decomposition, the specification's closed form (section 0), degrees.
-Eigen::Vector3d spec_yxz_deg(const Eigen::Matrix3d& M) {
-  return Eigen::Vector3d(std::atan2(M(0, 2), M(2, 2)), std::asin(-M(1, 2)),
-                         std::atan2(M(1, 0), M(1, 1))) *
-         (180 / kPi);
-}
+using gaitkin::test::spec_yxz_deg;
 
 struct ViconErrors {
   double angle[kPigAngleCount][3] = {};
@@ -614,14 +609,7 @@ Trial trial_from_frames(const std::vector<PigMarkers>& frames) {
 }
 
 SubjectMeasurements synthetic_subject(bool offsets) {
-  SubjectMeasurements m;
-  m.set("LeftLegLength", 900);
-  m.set("RightLegLength", 880);
-  m.set("InterAsisDistance", 260);
-  m.set("LeftKneeWidth", 110);
-  m.set("RightKneeWidth", 104);
-  m.set("LeftAnkleWidth", 72);
-  m.set("RightAnkleWidth", 70);
+  SubjectMeasurements m = gaitkin::test::synthetic_lower_subject();
   if (offsets) {
     m.set("LeftStaticPlantFlex", 0.21);
     m.set("RightStaticPlantFlex", 0.17);

@@ -254,12 +254,7 @@ Eigen::Matrix3d rot(Axis a, double deg) { return axis_rotation(a, deg * kPi / 18
 Eigen::Matrix3d yxz(double a, double b, double c) {
   return rot(Axis::Y, a) * rot(Axis::X, b) * rot(Axis::Z, c);
 }
-// The test's own YXZ decomposition (docs/plugin_gait_method.md section 0), degrees.
-Eigen::Vector3d spec_yxz_deg(const Eigen::Matrix3d& M) {
-  return Eigen::Vector3d(std::atan2(M(0, 2), M(2, 2)), std::asin(-M(1, 2)),
-                         std::atan2(M(1, 0), M(1, 1))) *
-         (180 / kPi);
-}
+using gaitkin::test::spec_yxz_deg;
 // Deterministic values spread over [lo, hi]: frame k, channel j.
 double pick(double lo, double hi, int k, int j) {
   const double u = 0.5 + 0.5 * std::sin(12.9898 * (k + 1) + 78.233 * (j + 1) + 0.37 * k * j);
@@ -415,14 +410,7 @@ SyntheticUpper synthetic_upper(const PigModel& model, const Eigen::Matrix3d& R_p
 }
 
 SubjectMeasurements synthetic_subject() {
-  SubjectMeasurements m;
-  m.set("LeftLegLength", 900);
-  m.set("RightLegLength", 880);
-  m.set("InterAsisDistance", 260);
-  m.set("LeftKneeWidth", 110);
-  m.set("RightKneeWidth", 104);
-  m.set("LeftAnkleWidth", 72);
-  m.set("RightAnkleWidth", 70);
+  SubjectMeasurements m = gaitkin::test::synthetic_lower_subject();
   m.set("LeftShoulderOffset", 45);
   m.set("RightShoulderOffset", 52);
   m.set("LeftElbowWidth", 84);

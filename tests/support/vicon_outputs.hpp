@@ -1,14 +1,18 @@
-// Comparison of gaitkin's angle columns with the Vicon outputs a trial stores as points of the
-// same names (Plug-in-Gait's reference trials), shared by the lower- and upper-body tests.
+// Shared by the lower- and upper-body Plug-in-Gait tests: the comparison of gaitkin's angle
+// columns with the Vicon outputs a trial stores as points of the same names, the
+// specification's own YXZ decomposition, and the synthetic subject's lower-body measurements.
 #pragma once
 
 #include <catch2/catch.hpp>
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
 
+#include "gaitkin/subject.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
 
@@ -41,6 +45,27 @@ inline std::array<double, 3> max_angle_error(const Trial& trial, const Table& ta
     }
   }
   return e;
+}
+
+/// The YXZ decomposition of docs/plugin_gait_method.md section 0, written out independently of
+/// the library (degrees): alpha = atan2(M13, M33), beta = asin(-M23), gamma = atan2(M21, M22).
+inline Eigen::Vector3d spec_yxz_deg(const Eigen::Matrix3d& M) {
+  return Eigen::Vector3d(std::atan2(M(0, 2), M(2, 2)), std::asin(-M(1, 2)),
+                         std::atan2(M(1, 0), M(1, 1))) *
+         (180 / 3.14159265358979323846);
+}
+
+/// The synthetic skeletons' lower-body measurements (mm).
+inline SubjectMeasurements synthetic_lower_subject() {
+  SubjectMeasurements m;
+  m.set("LeftLegLength", 900);
+  m.set("RightLegLength", 880);
+  m.set("InterAsisDistance", 260);
+  m.set("LeftKneeWidth", 110);
+  m.set("RightKneeWidth", 104);
+  m.set("LeftAnkleWidth", 72);
+  m.set("RightAnkleWidth", 70);
+  return m;
 }
 
 }  // namespace gaitkin::test
