@@ -14,18 +14,31 @@ message(STATUS "gaitkin: the Python package is built for ${Python3_EXECUTABLE} "
 
 # NO_EXTRAS: no link-time optimisation and no stripping (pybind11's Release extras); the module
 # keeps the build type's flags, plus GAITKIN_PYTHON_CXX_FLAGS (scripts/test.sh: -O1).
-pybind11_add_module(gaitkin_python MODULE NO_EXTRAS src/gaitkin_python.cpp)
+# Three translation units (they compile side by side): the trial, subjects, Plug-in-Gait,
+# signals and statistics; gaitkin.kinect; gaitkin.gom, with Ceres only (as gaitkin::gom).
+set(_py_sources src/gaitkin_python.cpp src/kinect.cpp)
+if(GAITKIN_HAVE_CERES)
+  list(APPEND _py_sources src/gom.cpp)
+else()
+  message(STATUS "gaitkin: the Python package is built without gaitkin.gom (Ceres not found)")
+endif()
+pybind11_add_module(gaitkin_python MODULE NO_EXTRAS ${_py_sources})
 set_target_properties(gaitkin_python PROPERTIES
   OUTPUT_NAME _gaitkin
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/gaitkin")
 target_link_libraries(gaitkin_python PRIVATE gaitkin::core gaitkin::io)
+if(GAITKIN_HAVE_CERES)
+  target_link_libraries(gaitkin_python PRIVATE gaitkin::gom)
+  target_compile_definitions(gaitkin_python PRIVATE GAITKIN_PYTHON_GOM=1)
+endif()
 gaitkin_project_options(gaitkin_python)
 if(GAITKIN_PYTHON_CXX_FLAGS)
   separate_arguments(_py_flags UNIX_COMMAND "${GAITKIN_PYTHON_CXX_FLAGS}")
   target_compile_options(gaitkin_python PRIVATE ${_py_flags})
 endif()
 
-set(_py_files gaitkin/__init__.py gaitkin/__init__.pyi gaitkin/py.typed)
+set(_py_files gaitkin/__init__.py gaitkin/__init__.pyi gaitkin/gom.pyi gaitkin/kinect.pyi
+              gaitkin/py.typed)
 foreach(_f IN LISTS _py_files)
   configure_file(${_f} "${CMAKE_CURRENT_BINARY_DIR}/${_f}" COPYONLY)
 endforeach()
@@ -61,5 +74,14 @@ if(GAITKIN_BUILD_TESTS)
     set_tests_properties(python_tests PROPERTIES
       ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};GAITKIN_TEST_DATA_DIR=${PROJECT_SOURCE_DIR}/tests/data;GAITKIN_CLI=${_cli};GAITKIN_BUILD_DIR=${PROJECT_BINARY_DIR}"
       TIMEOUT 300)
+    # gaitkin.kinect's tests track the synthetic recording the C++ end-to-end case writes
+    # (<build>/tests/kinect_recording): that one case runs first, as a fixture (tests/ is
+    # configured after this folder; add_test resolves the target name at generation).
+    if(GAITKIN_BUILD_TESTS)
+      add_test(NAME fixture_kinect_recording
+        COMMAND test_ir_tracking "gaitkin kinect end to end*")
+      set_tests_properties(fixture_kinect_recording PROPERTIES FIXTURES_SETUP kinect_recording)
+      set_tests_properties(python_tests PROPERTIES FIXTURES_REQUIRED kinect_recording)
+    endif()
   endif()
 endif()

@@ -6,6 +6,7 @@
 // a second solver.
 #include <ceres/jet.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -581,6 +582,43 @@ TEST_CASE("batch results are bit-identical for 1 and 2 threads", "[gom][threads]
     for (std::size_t s = 0; s < one.segment_count; ++s)
       CHECK(one.pose(f, s).R_lab_seg == two.pose(f, s).R_lab_seg);
   }
+}
+
+TEST_CASE("progress counts every frame once; a progress that throws stops the solve",
+          "[gom][threads]") {
+  const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
+  const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), kFrames);
+  REQUIRE(trial.frame_count() > 3 * 16);
+  gom::BatchOptions opt;
+  opt.chunk_frames = 16;
+  for (int threads : {1, 2}) {
+    opt.threads = threads;
+    std::vector<std::size_t> seen;
+    opt.progress = [&](std::size_t done, std::size_t total) {
+      CHECK(total == trial.frame_count());
+      seen.push_back(done);
+    };
+    gom::solve_trial(model, trial, opt);
+    const std::size_t chunks = (trial.frame_count() + 15) / 16;
+    REQUIRE(seen.size() == chunks);
+    CHECK(std::is_sorted(seen.begin(), seen.end()));
+    CHECK(seen.back() == trial.frame_count());
+  }
+  // Stopping: the callback's exception comes out of solve_trial, and with one thread no chunk
+  // after the second one is solved.
+  struct Stop {};
+  opt.threads = 1;
+  int calls = 0;
+  opt.progress = [&](std::size_t, std::size_t) {
+    if (++calls == 2) throw Stop{};
+  };
+  CHECK_THROWS_AS(gom::solve_trial(model, trial, opt), Stop);
+  CHECK(calls == 2);
+  calls = 0;
+  opt.threads = 2;
+  CHECK_THROWS_AS(gom::solve_trial(model, trial, opt), Stop);
+  CHECK(calls >= 2);
+  CHECK(calls < static_cast<int>((trial.frame_count() + 15) / 16));
 }
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)

@@ -89,22 +89,16 @@ std::vector<PlateFoot> parse_plate_feet(const std::string& text) {
   std::size_t start = 0;
   while (true) {
     const std::size_t comma = text.find(',', start);
-    std::string v =
+    const std::string v =
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    for (char& ch : v) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (v == "auto" || v == "a")
-      feet.push_back(PlateFoot::Auto);
-    else if (v == "left" || v == "l")
-      feet.push_back(PlateFoot::Left);
-    else if (v == "right" || v == "r")
-      feet.push_back(PlateFoot::Right);
-    else if (v == "invalid" || v == "x")
-      feet.push_back(PlateFoot::Invalid);
-    else
+    try {
+      feet.push_back(plate_foot_from_string(v));
+    } catch (const InvalidArgument&) {
       throw UsageError(
           "--plate-feet: expected auto, left, right or invalid (or A, L, R, X) per "
           "plate, separated by commas, got '" +
           v + "'");
+    }
     if (comma == std::string::npos) break;
     start = comma + 1;
   }

@@ -1,7 +1,9 @@
 """gaitkin: clinical gait analysis on the same C++ headers as the gaitkin library.
 
 Plug-in-Gait (Vicon Nexus 2.6.1) kinematics, trials (C3D, TRC, CSV), rotations, Butterworth
-filters and agreement statistics, numpy in and out. Units: positions and joint centres in mm,
+filters, gap filling, spline resampling, events, cycles and spatiotemporal parameters,
+agreement statistics, global optimisation (gaitkin.gom) and Kinect v2 recordings
+(gaitkin.kinect), numpy in and out. Units: positions and joint centres in mm,
 output angles in degrees (as Vicon writes them), rotation angles in radians (as scipy).
 
 Errors: ValueError for bad shapes, values or options (with the C++ library's message);
@@ -9,6 +11,9 @@ FileNotFoundError / OSError for files; gaitkin.FormatError (a ValueError) for ma
 BufferError for a change that would move data numpy arrays still view. docs/python.md.
 """
 
+import sys as _sys
+
+from . import _gaitkin
 from ._gaitkin import (  # noqa: F401
     FormatError,
     Trial,
@@ -16,7 +21,9 @@ from ._gaitkin import (  # noqa: F401
     bland_altman,
     butter,
     ccc,
+    compare_tables,
     euler_angles,
+    fill_gaps,
     filtfilt,
     gait_cycles,
     gait_events,
@@ -26,9 +33,12 @@ from ._gaitkin import (  # noqa: F401
     plugin_gait,
     read_subject,
     read_trial,
+    resample,
+    rigid_fill,
     rmse,
     rotation_from_euler,
     sosfiltfilt,
+    spatiotemporal,
     static_calibration,
     subject_from_trial,
     write_trial,
@@ -41,7 +51,9 @@ __all__ = [
     "bland_altman",
     "butter",
     "ccc",
+    "compare_tables",
     "euler_angles",
+    "fill_gaps",
     "filtfilt",
     "gait_cycles",
     "gait_events",
@@ -51,10 +63,22 @@ __all__ = [
     "plugin_gait",
     "read_subject",
     "read_trial",
+    "resample",
+    "rigid_fill",
     "rmse",
     "rotation_from_euler",
     "sosfiltfilt",
+    "spatiotemporal",
     "static_calibration",
     "subject_from_trial",
     "write_trial",
+    "kinect",
 ]
+
+# The extension's submodules, importable as `import gaitkin.kinect` too.
+kinect = _gaitkin.kinect
+_sys.modules[__name__ + ".kinect"] = kinect
+if hasattr(_gaitkin, "gom"):  # built with Ceres (scripts/deps.sh installs it)
+    gom = _gaitkin.gom
+    _sys.modules[__name__ + ".gom"] = gom
+    __all__.append("gom")

@@ -2,7 +2,10 @@
 # positions and joint centres, degrees for Plug-in-Gait's output angles, radians for rotations.
 import os
 from types import MappingProxyType
-from typing import Any, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Mapping, Optional, Sequence, Tuple, Union
+
+from . import gom as gom
+from . import kinect as kinect
 
 import numpy as np
 import numpy.typing as npt
@@ -18,7 +21,16 @@ class FormatError(ValueError):
 
 class Trial:
     """A trial: points over frames, events, analog data and the file's parameters."""
-    def __init__(self) -> None: ...
+    def __init__(
+        self,
+        labels: Optional[Sequence[str]] = None,
+        positions: Optional[ArrayLike] = None,
+        rate: Optional[float] = None,
+        first_frame: int = 1,
+    ) -> None:
+        """Trial(): empty; Trial(labels, positions, rate): markers from a (frames, points, 3)
+        array in mm (copied), NaN for gaps."""
+    def copy(self) -> "Trial": ...
     @property
     def labels(self) -> list[str]: ...
     @property
@@ -63,10 +75,14 @@ def plugin_gait(
     segments: bool = False,
     static_foot: bool = False,
     prefix: str = "",
+    kinetics: bool = False,
+    plate_feet: Optional[Sequence[str]] = None,
+    grf_window: str = "nexus",
 ) -> dict[str, Any]:
     """Plug-in-Gait (Vicon Nexus 2.6.1): Vicon's output names ('LKneeAngles' in deg, 'LHJC' in
     mm, 'CentreOfMass' with body='full') to (frames, 3) arrays, plus 'frame' and 'time'; with
-    segments=True, 'segments': {'PEL': {'rotation', 'origin', 'size'}, ...}."""
+    segments=True, 'segments': {'PEL': {'rotation', 'origin', 'size'}, ...}; with kinetics=True
+    (force plates) the kinetics ('LKneeMoment' N.mm/kg, ...), 'contacts', 'body_mass_kg'."""
 def euler_angles(R: ArrayLike, seq: str = "YXZ") -> npt.NDArray[np.float64]:
     """Intrinsic Euler angles (radians), shape (..., 3), of rotations of shape (..., 3, 3)."""
 def rotation_from_euler(angles: ArrayLike, seq: str = "YXZ") -> npt.NDArray[np.float64]:
@@ -96,3 +112,39 @@ def normalise_to_cycle(
     y: ArrayLike, first_frame: float, cycle: Mapping[str, Any], points: int = 101
 ) -> npt.NDArray[np.float64]:
     """A per-frame signal on `points` evenly spaced points of a cycle (0-100 %)."""
+def fill_gaps(
+    trial: Trial,
+    max_gap: int = 10,
+    context: int = 10,
+    boundary: str = "not-a-knot",
+    inplace: bool = False,
+) -> Tuple[Optional[Trial], list[dict[str, Any]]]:
+    """Cubic-spline fill of marker gaps up to max_gap frames (never at the ends): (filled copy,
+    or None with inplace=True; per marker {label, gaps: [{first, length, outcome, filled}]})."""
+def rigid_fill(
+    trial: Trial,
+    target: str,
+    donors: Sequence[str],
+    max_gap: Optional[int] = None,
+    inplace: bool = False,
+) -> Tuple[Optional[Trial], dict[str, Any]]:
+    """Rigid-body fill of `target` from three or more donor markers of its segment."""
+def resample(
+    t: ArrayLike, y: ArrayLike, times: ArrayLike, boundary: str = "not-a-knot"
+) -> npt.NDArray[np.float64]:
+    """Cubic spline through (t, y) at `times` ('not-a-knot' as scipy, or 'natural'); NaN in a gap."""
+def spatiotemporal(
+    trial: Trial, events: Optional[Sequence[Mapping[str, Any]]] = None
+) -> dict[str, Any]:
+    """Per side ('Left', 'Right'): cycles, mean, foot_marker; stride/step lengths (mm), times (s),
+    cadence (steps/min), speed (mm/s), stance/swing/double support (%); and 'progression'."""
+def compare_tables(
+    reference: Union[PathLike, Mapping[str, ArrayLike]],
+    test: Union[PathLike, Mapping[str, ArrayLike]],
+    columns: Optional[Sequence[str]] = None,
+    resample: int = 0,
+    offset: float = 0.0,
+    confidence: float = 0.95,
+) -> list[dict[str, Any]]:
+    """Column-by-column agreement as `gaitkin agree`: per column n, pearson, ccc,
+    icc_agreement, icc_consistency ({value, lo, hi}), rmse, bland_altman, and the paired series."""

@@ -18,7 +18,10 @@
 #include <utility>
 #include <vector>
 
+#include "bindings.hpp"
 #include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/csv.hpp"
+#include "gaitkin/io/force_plates.hpp"
 #include "gaitkin/io/subject_file.hpp"
 #include "gaitkin/io/trial_io.hpp"
 #include "gaitkin/pig.hpp"
@@ -26,46 +29,19 @@
 #include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/signal/events.hpp"
 #include "gaitkin/signal/filter.hpp"
+#include "gaitkin/signal/gap_fill.hpp"
+#include "gaitkin/signal/spline.hpp"
+#include "gaitkin/stats/agreement.hpp"
 #include "gaitkin/stats/measures.hpp"
 #include "gaitkin/subject.hpp"
 #include "gaitkin/version.hpp"
 
 namespace py = pybind11;
+using namespace gaitkin_python;
 
 namespace {
 
-// ---- the trial and its views -------------------------------------------------------------
-
-// A trial as Python holds it: the C++ Trial and the number of numpy arrays that view its
-// buffers. Anything that could reallocate a viewed buffer refuses while views exist
-// (BufferError, as bytearray does), so a view never reads freed memory.
-struct PyTrial {
-  gaitkin::Trial trial;
-  std::size_t exports = 0;
-};
-
-// A numpy array over `data` whose base keeps `owner` (a PyTrial) alive and counted.
-py::array view_of(py::object owner, std::vector<py::ssize_t> shape,
-                  std::vector<py::ssize_t> strides, double* data) {
-  PyTrial& t = owner.cast<PyTrial&>();
-  ++t.exports;
-  auto* keep = new py::object(std::move(owner));
-  py::capsule base(keep, [](void* p) {
-    auto* o = static_cast<py::object*>(p);
-    --o->cast<PyTrial&>().exports;
-    delete o;
-  });
-  static double empty = 0;  // numpy allocates for a null pointer; an empty view points here
-  return py::array(py::dtype::of<double>(), std::move(shape), std::move(strides),
-                   data ? data : &empty, base);
-}
-
-void refuse_if_viewed(const PyTrial& t, const char* what) {
-  if (t.exports > 0)
-    throw py::buffer_error(std::string(what) + ": the trial's data are viewed by " +
-                           std::to_string(t.exports) +
-                           " numpy array(s); delete them (or take copies) first");
-}
+// ---- the trial -------------------------------------------------------------------------------
 
 const char* kind_name(gaitkin::PointKind k) {
   switch (k) {
@@ -110,77 +86,7 @@ py::object parameter_value(const gaitkin::Parameter& p) {
   return py::cast(p.numbers);
 }
 
-// A file path the readers are given: a missing file is FileNotFoundError, as Python's open().
-void require_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    errno = ENOENT;
-    PyErr_SetFromErrnoWithFilename(PyExc_FileNotFoundError, path.c_str());
-    throw py::error_already_set();
-  }
-}
-
-// ---- arrays in ---------------------------------------------------------------------------
-
-// A float64 array, C-contiguous (converted when it is not: a copy, cheap next to the work).
-using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-Array as_array(py::handle h, const char* what) {
-  if (!py::isinstance<py::array>(h) && !py::isinstance<py::sequence>(h))
-    throw gaitkin::InvalidArgument(std::string(what) + ": expected an array of numbers");
-  return Array::ensure(h);
-}
-
-Eigen::Map<const Eigen::VectorXd> as_vector(const Array& a, const char* what) {
-  if (a.ndim() != 1)
-    throw gaitkin::InvalidArgument(
-        gaitkin::detail::concat(what, ": expected a 1-D array, got ", a.ndim(), " dimensions"));
-  return Eigen::Map<const Eigen::VectorXd>(a.data(), a.shape(0));
-}
-
 // ---- Plug-in-Gait --------------------------------------------------------------------------
-
-gaitkin::SubjectMeasurements measurements_from(py::handle subject, const gaitkin::Trial* trial) {
-  if (subject.is_none()) {
-    if (!trial) throw gaitkin::InvalidArgument("subject: expected a file or a mapping");
-    gaitkin::SubjectMeasurements m = gaitkin::subject_from_parameters(trial->parameters);
-    if (m.empty())
-      throw gaitkin::InvalidArgument(
-          "the trial holds no subject measurements (no PROCESSING group): give subject=");
-    return m;
-  }
-  if (py::isinstance<py::str>(subject) || py::hasattr(subject, "__fspath__")) {
-    const std::string path = py::str(py::module_::import("os").attr("fspath")(subject));
-    require_file(path);
-    return gaitkin::io::read_subject(path);
-  }
-  if (py::isinstance<py::dict>(subject) || py::hasattr(subject, "items")) {
-    gaitkin::SubjectMeasurements m;
-    for (auto item : subject.attr("items")())
-      m.set(py::cast<std::string>(item.cast<py::tuple>()[0]),
-            py::cast<double>(item.cast<py::tuple>()[1]));
-    return m;
-  }
-  throw gaitkin::InvalidArgument(
-      "subject: expected a path (.vsk, .json, .c3d), a mapping of measurements, or None");
-}
-
-py::dict table_to_dict(const gaitkin::Table& t) {
-  py::dict out;
-  const std::size_t n = t.row_count();
-  out["frame"] = py::array_t<double>(n, t.columns[0].data());
-  out["time"] = py::array_t<double>(n, t.columns[1].data());
-  for (std::size_t c = 2; c + 2 < t.column_count(); c += 3) {
-    const std::string& name = t.names[c];
-    const std::size_t cut = name.rfind('_');
-    py::array_t<double> a({n, std::size_t{3}});
-    auto v = a.mutable_unchecked<2>();
-    for (std::size_t f = 0; f < n; ++f)
-      for (std::size_t x = 0; x < 3; ++x) v(f, x) = t.columns[c + x][f];
-    out[py::str(name.substr(0, cut))] = a;
-  }
-  return out;
-}
 
 // ---- rotations ------------------------------------------------------------------------------
 
@@ -342,6 +248,103 @@ std::vector<gaitkin::GaitEvent> events_from_list(py::handle events) {
   return out;
 }
 
+// ---- gap filling, resampling, spatiotemporal parameters, tables ------------------------------
+
+gaitkin::SplineBoundary boundary_of(const std::string& b) {
+  if (b == "not-a-knot") return gaitkin::SplineBoundary::NotAKnot;
+  if (b == "natural") return gaitkin::SplineBoundary::Natural;
+  throw gaitkin::InvalidArgument("boundary: expected 'not-a-knot' or 'natural', got '" + b + "'");
+}
+
+py::dict marker_fill_report(const gaitkin::MarkerFillReport& m) {
+  py::dict d;
+  d["label"] = m.label;
+  py::list gaps;
+  for (const gaitkin::GapRecord& g : m.gaps) {
+    py::dict r;
+    r["first"] = g.gap.first;
+    r["length"] = g.gap.length;
+    r["outcome"] = gaitkin::gap_outcome_name(g.outcome);
+    r["filled"] = g.filled_frames;
+    gaps.append(r);
+  }
+  d["gaps"] = gaps;
+  d["filled_frames"] = m.filled_frames();
+  d["missing_frames"] = m.missing_frames();
+  return d;
+}
+
+py::dict cycle_parameters(const gaitkin::SpatiotemporalCycle& c) {
+  py::dict d;
+  d["side"] = gaitkin::side_name(c.side);
+  d["start_frame"] = c.start_frame;
+  d["end_frame"] = c.end_frame;
+  d["stride_time_s"] = c.stride_time_s;
+  d["cadence_steps_per_min"] = c.cadence_steps_per_min;
+  d["stride_length_mm"] = c.stride_length_mm;
+  d["walking_speed_mm_per_s"] = c.walking_speed_mm_s;
+  d["step_length_mm"] = c.step_length_mm;
+  d["step_time_s"] = c.step_time_s;
+  d["stance_pct"] = c.stance_pct;
+  d["swing_pct"] = c.swing_pct;
+  d["double_support_s"] = c.double_support_s;
+  d["double_support_pct"] = c.double_support_pct;
+  return d;
+}
+
+py::dict side_parameters(const gaitkin::SpatiotemporalSide& s, const std::string& marker) {
+  py::dict d;
+  py::list cycles;
+  for (const gaitkin::SpatiotemporalCycle& c : s.cycles) cycles.append(cycle_parameters(c));
+  d["cycles"] = cycles;
+  py::dict mean = cycle_parameters(s.mean);
+  mean.attr("pop")("start_frame");
+  mean.attr("pop")("end_frame");
+  d["mean"] = mean;
+  d["foot_marker"] = marker;
+  return d;
+}
+
+// A table given as a path (a gaitkin CSV, a Vicon Nexus CSV export, a C3D's points) or as a
+// mapping of names to 1-D arrays or (n, 3) arrays (`LKneeAngles` -> LKneeAngles_X/_Y/_Z: what
+// plugin_gait() returns).
+gaitkin::Table table_from(py::handle h, const char* what) {
+  if (py::isinstance<py::str>(h) || py::hasattr(h, "__fspath__")) {
+    const std::string path = path_of(h);
+    require_file(path);
+    const gaitkin::io::TrialFormat f = gaitkin::io::format_from_path(path);
+    if (f == gaitkin::io::TrialFormat::C3d)
+      return gaitkin::table_from_trial(gaitkin::io::read_c3d(path));
+    if (f == gaitkin::io::TrialFormat::Csv) return gaitkin::io::read_csv_table(path);
+    throw gaitkin::InvalidArgument(std::string(what) + ": '" + path +
+                                   "': expected a .csv or .c3d file, or a mapping of arrays");
+  }
+  if (!py::hasattr(h, "items"))
+    throw gaitkin::InvalidArgument(std::string(what) +
+                                   ": expected a path or a mapping of names to arrays");
+  gaitkin::Table t;
+  for (auto item : h.attr("items")()) {
+    const py::tuple kv = item.cast<py::tuple>();
+    const std::string name = py::cast<std::string>(kv[0]);
+    const std::string where = std::string(what) + "['" + name + "']";
+    const Array a = as_array(kv[1], where.c_str());
+    if (a.ndim() == 1) {
+      t.add_column(name, std::vector<double>(a.data(), a.data() + a.shape(0)));
+    } else if (a.ndim() == 2 && a.shape(1) == 3) {
+      for (py::ssize_t x = 0; x < 3; ++x) {
+        std::vector<double> v(static_cast<std::size_t>(a.shape(0)));
+        for (py::ssize_t f = 0; f < a.shape(0); ++f) v[static_cast<std::size_t>(f)] = *a.data(f, x);
+        t.add_column(name + "_" + static_cast<char>('X' + x), std::move(v));
+      }
+    } else {
+      throw gaitkin::InvalidArgument(where + ": expected a 1-D or an (n, 3) array");
+    }
+  }
+  return t;
+}
+
+py::array array_of(const std::vector<double>& v) { return py::array_t<double>(v.size(), v.data()); }
+
 }  // namespace
 
 PYBIND11_MODULE(_gaitkin, m) {
@@ -367,7 +370,41 @@ PYBIND11_MODULE(_gaitkin, m) {
 
   // ---- Trial -------------------------------------------------------------------------------
   py::class_<PyTrial>(m, "Trial", "A trial: points over frames, events, analog data, parameters.")
-      .def(py::init<>())
+      .def(py::init([](py::object labels, py::object positions, py::object rate, int first_frame) {
+             PyTrial t;
+             t.trial.first_frame = first_frame;
+             if (labels.is_none() && positions.is_none()) {
+               if (!rate.is_none()) t.trial.rate = py::cast<double>(rate);
+               return t;
+             }
+             if (labels.is_none() || positions.is_none() || rate.is_none())
+               throw gaitkin::InvalidArgument(
+                   "Trial: give labels, positions and rate together (or none of them)");
+             const auto names = py::cast<std::vector<std::string>>(labels);
+             const Array p = as_array(positions, "positions");
+             if (p.ndim() != 3 || p.shape(2) != 3 ||
+                 p.shape(1) != static_cast<py::ssize_t>(names.size()))
+               throw gaitkin::InvalidArgument(
+                   gaitkin::detail::concat("positions: expected an array of shape (frames, ",
+                                           names.size(), ", 3) for ", names.size(), " labels"));
+             for (const std::string& n : names)
+               t.trial.add_point(n, gaitkin::PointKind::Marker,
+                                 static_cast<std::size_t>(p.shape(0)));
+             t.trial.positions.assign(p.data(), p.data() + p.size());
+             t.trial.rate = py::cast<double>(rate);
+             t.trial.validate();
+             return t;
+           }),
+           py::arg("labels") = py::none(), py::arg("positions") = py::none(),
+           py::arg("rate") = py::none(), py::arg("first_frame") = 1,
+           "a trial of markers from labels, a (frames, points, 3) array (mm, NaN for gaps; "
+           "copied) and the frame rate; Trial() is an empty trial")
+      .def(
+          "copy",
+          [](const PyTrial& t) {
+            return PyTrial{t.trial, 0};
+          },
+          "an independent copy (its arrays do not view this trial's)")
       .def_property_readonly(
           "labels", [](const PyTrial& t) { return t.trial.labels; }, "point labels, as stored")
       .def_property_readonly(
@@ -523,7 +560,16 @@ PYBIND11_MODULE(_gaitkin, m) {
   m.def(
       "plugin_gait",
       [](const PyTrial& t, py::handle subject, py::object static_trial, const std::string& body,
-         bool segments, bool static_foot, const std::string& prefix) {
+         bool segments, bool static_foot, const std::string& prefix, bool kinetics,
+         py::object plate_feet, const std::string& grf_window) {
+        std::vector<gaitkin::ForcePlate> plates;
+        if (kinetics) {
+          plates = gaitkin::io::read_force_plates(t.trial);
+          if (plates.empty())
+            throw gaitkin::InvalidArgument(
+                "kinetics=True needs force plates; the trial has none (no FORCE_PLATFORM "
+                "group, or USED = 0)");
+        }
         gaitkin::SubjectMeasurements s = measurements_from(subject, &t.trial);
         if (!static_trial.is_none()) {
           const PyTrial& st = static_trial.cast<const PyTrial&>();
@@ -537,13 +583,57 @@ PYBIND11_MODULE(_gaitkin, m) {
         o.segments = segments;
         o.subject_prefix = prefix;
         if (static_foot) o.foot = gaitkin::PigFoot::Static;
+        o.keep_frames = kinetics;  // the kinetics reuse the frames
+        gaitkin::PigKineticsOptions ko;
+        ko.trial = o;
+        if (grf_window == "contact")
+          ko.window = gaitkin::GrfWindow::Contact;
+        else if (grf_window != "nexus")
+          throw gaitkin::InvalidArgument("grf_window: expected 'nexus' or 'contact', got '" +
+                                         grf_window + "'");
+        if (!plate_feet.is_none())
+          for (const std::string& f : py::cast<std::vector<std::string>>(plate_feet))
+            ko.contacts.feet.push_back(gaitkin::plate_foot_from_string(f));
+        if (ko.contacts.feet.size() > plates.size())
+          throw gaitkin::InvalidArgument(
+              gaitkin::detail::concat("plate_feet: ", ko.contacts.feet.size(),
+                                      " settings for the trial's ", plates.size(), " plates"));
         gaitkin::PigTrialResult r;
+        gaitkin::PigKineticsResult k;
         {
           py::gil_scoped_release release;
           r = gaitkin::pig_run_trial(model, t.trial, o);
+          if (kinetics) {
+            k = gaitkin::pig_run_kinetics(model, t.trial, plates, ko, &r);
+          }
         }
+        // The kinetics as more (frames, 3) arrays, and the plate contacts found.
+        const auto add_kinetics = [&](py::dict& d) {
+          if (!kinetics) return;
+          py::dict kd = table_to_dict(k.table);
+          kd.attr("pop")("frame");
+          kd.attr("pop")("time");
+          d.attr("update")(kd);
+          py::list contacts;
+          for (const gaitkin::PlateContact& c : k.contacts) {
+            py::dict cd;
+            cd["plate"] = c.plate;
+            cd["side"] = c.side ? py::object(py::str(gaitkin::side_name(*c.side))) : py::none();
+            cd["first_frame"] = t.trial.frame_number(c.first);
+            cd["last_frame"] = t.trial.frame_number(c.last);
+            cd["valid"] = c.valid;
+            cd["reason"] = c.reason;
+            contacts.append(cd);
+          }
+          d["contacts"] = contacts;
+          d["body_mass_kg"] = k.body_mass_kg;
+        };
         py::dict out;
-        if (!segments) return table_to_dict(r.table);
+        if (!segments) {
+          out = table_to_dict(r.table);
+          add_kinetics(out);
+          return out;
+        }
         // Segments: <SEG> -> dict of rotation (helical, deg), origin, size arrays.
         gaitkin::Table rest = r.table;
         const std::size_t cut = gaitkin::pig_column_names(o.body).size();
@@ -566,13 +656,19 @@ PYBIND11_MODULE(_gaitkin, m) {
           segs[py::str(gaitkin::kPigSegmentNames[g])] = seg;
         }
         out["segments"] = segs;
+        add_kinetics(out);
         return out;
       },
       py::arg("trial"), py::arg("subject") = py::none(), py::arg("static") = py::none(),
       py::arg("body") = "lower", py::arg("segments") = false, py::arg("static_foot") = false,
-      py::arg("prefix") = "",
+      py::arg("prefix") = "", py::arg("kinetics") = false, py::arg("plate_feet") = py::none(),
+      py::arg("grf_window") = "nexus",
       "Plug-in-Gait (Vicon Nexus 2.6.1) of a trial: a dict of Vicon's output names "
-      "('LKneeAngles', deg; 'LHJC', mm) to (frames, 3) arrays, with 'frame' and 'time'");
+      "('LKneeAngles', deg; 'LHJC', mm) to (frames, 3) arrays, with 'frame' and 'time'; with "
+      "kinetics=True (force plates needed) also the kinetics ('LKneeMoment', N.mm/kg; "
+      "'LGroundReactionForce', N/kg; ...), 'contacts' and 'body_mass_kg'; plate_feet: per "
+      "plate 'auto', 'left', 'right' or 'invalid' (Nexus's setting), grf_window 'nexus' or "
+      "'contact'");
 
   // ---- events and cycles ------------------------------------------------------------------------
   m.def(
@@ -755,4 +851,147 @@ PYBIND11_MODULE(_gaitkin, m) {
       },
       py::arg("sos"), py::arg("x"), py::arg("axis") = -1, py::arg("padlen") = py::none(),
       "zero-phase filtering by second-order sections, as scipy.signal.sosfiltfilt");
+  // ---- gap filling and resampling ---------------------------------------------------------------
+  m.def(
+      "fill_gaps",
+      [](PyTrial& t, std::size_t max_gap, std::size_t context, const std::string& boundary,
+         bool inplace) {
+        gaitkin::SplineFillOptions o;
+        o.max_gap_frames = max_gap;
+        o.context_frames = context;
+        o.boundary = boundary_of(boundary);
+        py::list report;
+        auto run = [&](gaitkin::Trial& target) {
+          gaitkin::GapFillReport r;
+          {
+            py::gil_scoped_release release;
+            r = gaitkin::spline_fill_gaps(target, o);
+          }
+          for (const gaitkin::MarkerFillReport& mr : r.markers)
+            report.append(marker_fill_report(mr));
+        };
+        if (inplace) {
+          run(t.trial);  // values only: the buffer the views see does not move
+          return py::make_tuple(py::none(), report);
+        }
+        PyTrial out{t.trial, 0};
+        run(out.trial);
+        return py::make_tuple(std::move(out), report);
+      },
+      py::arg("trial"), py::arg("max_gap") = 10, py::arg("context") = 10,
+      py::arg("boundary") = "not-a-knot", py::arg("inplace") = false,
+      "fills marker gaps of up to max_gap frames with a cubic spline through `context` valid "
+      "samples each side (never at the trial's ends): (filled trial, report), or (None, report) "
+      "with inplace=True");
+  m.def(
+      "rigid_fill",
+      [](PyTrial& t, const std::string& target, const std::vector<std::string>& donors,
+         py::object max_gap, bool inplace) {
+        gaitkin::RigidFillOptions o;
+        if (!max_gap.is_none()) o.max_gap_frames = py::cast<std::size_t>(max_gap);
+        if (inplace) {
+          const gaitkin::MarkerFillReport r = gaitkin::rigid_fill(t.trial, target, donors, o);
+          return py::make_tuple(py::none(), marker_fill_report(r));
+        }
+        PyTrial out{t.trial, 0};
+        const gaitkin::MarkerFillReport r = gaitkin::rigid_fill(out.trial, target, donors, o);
+        return py::make_tuple(std::move(out), marker_fill_report(r));
+      },
+      py::arg("trial"), py::arg("target"), py::arg("donors"), py::arg("max_gap") = py::none(),
+      py::arg("inplace") = false,
+      "fills the gaps of marker `target` from three or more `donors` of the same segment "
+      "(rigid-body fill): (filled trial, report), or (None, report) with inplace=True");
+  m.def(
+      "resample",
+      [](py::handle t, py::handle y, py::handle times, const std::string& boundary) {
+        return array_of(gaitkin::resample(as_std_vector(t, "t"), as_std_vector(y, "y"),
+                                          as_std_vector(times, "times"), boundary_of(boundary)));
+      },
+      py::arg("t"), py::arg("y"), py::arg("times"), py::arg("boundary") = "not-a-knot",
+      "cubic-spline resampling of (t, y) at `times`; NaN samples split the data into runs and "
+      "a gap is never bridged (NaN there)");
+
+  // ---- spatiotemporal parameters
+  // ------------------------------------------------------------------
+  m.def(
+      "spatiotemporal",
+      [](const PyTrial& t, py::object events) {
+        // As `gaitkin cycles`: the stored events, or detected ones when the trial stores none.
+        std::vector<gaitkin::GaitEvent> ev;
+        const char* source = "given";
+        if (!events.is_none()) {
+          ev = events_from_list(events);
+        } else {
+          ev = gaitkin::gait_events_from_trial(t.trial);
+          source = "stored";
+          if (ev.empty()) {
+            ev = gaitkin::detect_gait_events(t.trial).events;
+            source = "detected";
+          }
+        }
+        const gaitkin::Spatiotemporal s = gaitkin::spatiotemporal(t.trial, ev);
+        py::dict d;
+        d["events"] = source;
+        d["Left"] = side_parameters(s.left, s.left_marker);
+        d["Right"] = side_parameters(s.right, s.right_marker);
+        d["progression"] = py::array_t<double>(3, s.progression.data());
+        return d;
+      },
+      py::arg("trial"), py::arg("events") = py::none(),
+      "spatiotemporal parameters per side and cycle (mm, s, %, steps/min) from `events` "
+      "(gait_events()), or as `gaitkin cycles` from the trial's stored events, or detected ones "
+      "when it stores none; 'events' says which");
+
+  // ---- tables --------------------------------------------------------------------------------
+  m.def(
+      "compare_tables",
+      [](py::handle reference, py::handle test, py::object columns, std::size_t resample,
+         double offset, double confidence) {
+        gaitkin::AgreementOptions o;
+        if (!columns.is_none()) o.columns = py::cast<std::vector<std::string>>(columns);
+        o.resample = resample;
+        o.offset_s = offset;
+        o.confidence = confidence;
+        const gaitkin::Table r = table_from(reference, "reference");
+        const gaitkin::Table s = table_from(test, "test");
+        std::vector<gaitkin::AgreementRow> rows;
+        {
+          py::gil_scoped_release release;
+          rows = gaitkin::compare_tables(r, s, o);
+        }
+        py::list out;
+        for (const gaitkin::AgreementRow& row : rows) {
+          py::dict d;
+          d["column"] = row.column;
+          d["n"] = row.stats.n;
+          d["pearson"] = estimate(row.stats.pearson);
+          d["ccc"] = estimate(row.stats.ccc);
+          d["icc_agreement"] = estimate(row.stats.icc_agreement);
+          d["icc_consistency"] = estimate(row.stats.icc_consistency);
+          d["rmse"] = row.stats.rmse;
+          py::dict ba;
+          ba["bias"] = row.stats.bland_altman.bias;
+          ba["sd"] = row.stats.bland_altman.sd;
+          ba["loa_lo"] = row.stats.bland_altman.loa_lo;
+          ba["loa_hi"] = row.stats.bland_altman.loa_hi;
+          d["bland_altman"] = ba;
+          d["time"] = array_of(row.time);
+          d["reference"] = array_of(row.reference);
+          d["test"] = array_of(row.test);
+          out.append(d);
+        }
+        return out;
+      },
+      py::arg("reference"), py::arg("test"), py::arg("columns") = py::none(),
+      py::arg("resample") = 0, py::arg("offset") = 0.0, py::arg("confidence") = 0.95,
+      "column-by-column agreement of two tables (paths or mappings such as plugin_gait()'s), as "
+      "`gaitkin agree`: a list of dicts of column, n, pearson, ccc, icc_agreement, "
+      "icc_consistency, rmse, bland_altman, and the paired series");
+
+#ifdef GAITKIN_PYTHON_GOM
+  py::module_ gom = m.def_submodule("gom", "global optimisation over chain models");
+  bind_gom(gom);
+#endif
+  py::module_ kinect = m.def_submodule("kinect", "Kinect v2 recordings: IR tracking, skeleton");
+  bind_kinect(kinect);
 }

@@ -1,7 +1,10 @@
-# Shared fixtures of the Python package's tests: the bundled data and the gaitkin command.
+# Shared fixtures of the Python package's tests: the bundled data and the gaitkin command; and
+# read_csv(), the columns of a CSV file the gaitkin command wrote.
+import csv
 import os
 import pathlib
 
+import numpy as np
 import pytest
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -32,3 +35,12 @@ def movement():
     import gaitkin
 
     return gaitkin.read_trial(str(VICON / "Movement_trial.c3d"))
+
+
+def read_csv(path):
+    """The columns of a CSV file (gaitkin's layout: a header row, empty cells for NaN)."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    names = rows[0]
+    return {n: np.array([float(r[i]) if r[i] != "" else np.nan for r in rows[1:]])
+            for i, n in enumerate(names)}

@@ -1,12 +1,12 @@
 # gaitkin.plugin_gait: Vicon's own outputs, and bit for bit the C++ library's numbers (through
 # the gaitkin command, which writes shortest round-trip decimals).
-import csv
 import subprocess
 
 import numpy as np
 import pytest
 
 import gaitkin
+from conftest import read_csv
 
 ANGLES = ["LPelvisAngles", "RHipAngles", "LKneeAngles", "RAnkleAngles", "LFootProgressAngles",
           "RAbsAnkleAngle"]
@@ -60,14 +60,6 @@ def test_static_calibration(vicon):
         assert abs(cal[k] - vsk[k]) < 1e-7, k
     assert cal["frames_used"] == (498, 498)
 
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    names = rows[0]
-    cols = {n: np.array([float(r[i]) if r[i] != "" else np.nan for r in rows[1:]])
-            for i, n in enumerate(names)}
-    return cols
 
 
 def test_bit_for_bit_the_cpp_library(movement, vicon, cli, tmp_path):
@@ -140,3 +132,46 @@ def test_an_installed_copy_imports_and_computes(tmp_path, vicon):
     here = gaitkin.plugin_gait(gaitkin.read_trial(str(vicon / "Movement_trial.c3d")),
                                str(vicon / "Test.vsk"))
     assert float(out[1]) == float(here["LKneeAngles"][10, 0])
+
+
+def test_kinetics_bit_for_bit_the_cpp_library(movement, vicon, cli, tmp_path):
+    out = tmp_path / "kinetics.csv"
+    subprocess.run([cli, "angles", str(vicon / "Movement_trial.c3d"), "--subject",
+                    str(vicon / "Test.vsk"), "--kinetics", "--out", str(out)],
+                   check=True, capture_output=True)
+    cpp = read_csv(out)
+    r = gaitkin.plugin_gait(movement, str(vicon / "Test.vsk"), kinetics=True)
+    kinetic = [n for n in r if any(q in n for q in ("Force", "Moment", "Power"))]
+    assert "LKneeMoment" in kinetic and "RHipPower" in kinetic
+    for name in kinetic:
+        for x, axis in enumerate("XYZ"):
+            assert np.array_equal(r[name][:, x], cpp[f"{name}_{axis}"], equal_nan=True), name
+    assert sum(c["valid"] for c in r["contacts"]) >= 1
+    assert r["body_mass_kg"] == gaitkin.read_subject(str(vicon / "Test.vsk"))["Bodymass"]
+
+
+def test_kinetics_equal_vicon_with_nexus_plate_setting(movement, vicon):
+    # Nexus used plates 1 (left) and 4 (right) only (docs/kinetics.md; tests/test_kinetics.cpp).
+    r = gaitkin.plugin_gait(movement, str(vicon / "Test.vsk"), kinetics=True,
+                            plate_feet=["auto", "invalid", "invalid", "auto"])
+    assert [c["valid"] for c in r["contacts"]] == [True, False, False, True]
+    nexus = gaitkin.read_trial(str(vicon / "Movement_trial.csv"))
+    for name in ("LKneeMoment", "RHipMoment", "LAnklePower", "RGroundReactionForce"):
+        v = nexus.marker(name)
+        ok = np.isfinite(r[name][:, 0]) & np.isfinite(v[:, 0])
+        assert ok.sum() >= 100, name  # the ground reaction: during the contact only
+        # The bar: the largest difference within 1 % of each component's range.
+        err = np.abs(r[name][ok] - v[ok]).max(axis=0)
+        span = np.ptp(v[ok], axis=0)
+        assert (err <= 0.01 * span + 1e-9).all(), (name, err, span)
+    with pytest.raises(ValueError, match="plate foot"):
+        gaitkin.plugin_gait(movement, str(vicon / "Test.vsk"), kinetics=True, plate_feet=["up"])
+    with pytest.raises(ValueError, match="5 settings"):
+        gaitkin.plugin_gait(movement, str(vicon / "Test.vsk"), kinetics=True,
+                            plate_feet=["auto"] * 5)
+
+
+def test_kinetics_without_plates_raises():
+    trial = gaitkin.Trial(["LASI"], np.zeros((3, 1, 3)), rate=100.0)
+    with pytest.raises(ValueError, match="force plates"):
+        gaitkin.plugin_gait(trial, {"Bodymass": 70.0}, kinetics=True)

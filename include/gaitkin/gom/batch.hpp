@@ -45,7 +45,9 @@ struct BatchOptions {
   int threads = 1;     ///< worker threads; 0 = std::thread::hardware_concurrency()
   std::size_t chunk_frames = 100;  ///< frames per chunk (cold start at each chunk's first frame)
   /// Called after each chunk with (frames done, frame count), from the worker threads but never
-  /// by two at once; empty: no calls. For a progress bar; it must not throw.
+  /// by two at once; empty: no calls. For a progress bar, or to stop a long solve: when it
+  /// throws, no further chunk starts, the chunks already running finish, and solve_frames()
+  /// rethrows that exception (how the Python package stops a solve on Ctrl-C).
   std::function<void(std::size_t, std::size_t)> progress;
 };
 

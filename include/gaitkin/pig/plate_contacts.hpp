@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -90,6 +91,18 @@ inline double plate_normal_force(const ForcePlate& plate, const PlateWrench& w) 
 /// A plate's foot setting, as Nexus keeps one per plate and trial ("Auto-detect", "Left",
 /// "Right", "Invalid"): gaitkin's automatic rule, a foot stated by the user, or never used.
 enum class PlateFoot { Auto, Left, Right, Invalid };
+
+/// A plate's foot setting by name: auto, left, right, invalid (or A, L, R, X), in any case.
+/// Throws InvalidArgument for another name.
+inline PlateFoot plate_foot_from_string(std::string name) {
+  for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (name == "auto" || name == "a") return PlateFoot::Auto;
+  if (name == "left" || name == "l") return PlateFoot::Left;
+  if (name == "right" || name == "r") return PlateFoot::Right;
+  if (name == "invalid" || name == "x") return PlateFoot::Invalid;
+  throw InvalidArgument("plate foot: expected auto, left, right or invalid (or A, L, R, X), got '" +
+                        name + "'");
+}
 
 /// A plate's normal force at every analog sample (plate_normal_force() of TrialPlates's
 /// per-sample wrenches, which trial_plate_wrenches() must have kept), and the sample of its

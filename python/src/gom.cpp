@@ -1,0 +1,272 @@
+// gaitkin.gom: chain models (JSON, the built-in lower body, Plug-in-Gait's calibrated from a
+// static trial) and the trial solve of gom/batch.hpp, threads and Ctrl-C included. Its own
+// translation unit: Ceres's headers compile beside the rest of the extension.
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+#include "bindings.hpp"
+#include "gaitkin/gom/batch.hpp"
+#include "gaitkin/gom/plugin_gait_model.hpp"
+#include "gaitkin/io/model_json.hpp"
+#include "gaitkin/pig.hpp"
+
+namespace gaitkin_python {
+namespace {
+
+namespace gom = gaitkin::gom;
+
+// A Plug-in-Gait model calibrated for one subject, with what its outputs need.
+struct PyPigGomModel {
+  gom::PigGomModel model;
+  std::string prefix;
+};
+
+// Thrown from the progress callback when Python has a pending exception (Ctrl-C's
+// KeyboardInterrupt, or the user's callback raising): the solve stops and the Python error,
+// still set on the calling thread, is raised once the workers have finished.
+struct PythonErrorPending {};
+
+gom::Method method_of(const std::string& m) {
+  if (m == "analytic") return gom::Method::Analytic;
+  if (m == "ceres") return gom::Method::Ceres;
+  if (m == "segment") return gom::Method::Segment;
+  throw gaitkin::InvalidArgument("method: expected 'analytic', 'ceres' or 'segment', got '" + m +
+                                 "'");
+}
+
+py::list names_of(const std::vector<std::string>& v) { return py::cast(v); }
+
+// The trial solve with the GIL released; `progress` (a Python callable or None) and the
+// pending-signal check run on the calling thread (the only one Python delivers signals to).
+gom::TrialResult solve_released(const gom::Model& model, const gaitkin::Trial& trial,
+                                gom::BatchOptions opt, const std::vector<double>& initial_q,
+                                py::object progress) {
+  const std::thread::id caller = std::this_thread::get_id();
+  opt.progress = [&](std::size_t done, std::size_t total) {
+    const bool on_caller = std::this_thread::get_id() == caller;
+    if (!on_caller && progress.is_none()) return;
+    py::gil_scoped_acquire gil;
+    if (on_caller && PyErr_CheckSignals() != 0) throw PythonErrorPending{};
+    if (!progress.is_none()) {
+      try {
+        progress(done, total);
+      } catch (py::error_already_set& e) {
+        if (!on_caller) throw gaitkin::Error(std::string("progress callback: ") + e.what());
+        e.restore();  // raised again on this thread after the solve
+        throw PythonErrorPending{};
+      }
+    }
+  };
+  try {
+    py::gil_scoped_release release;
+    return gom::solve_trial(model, trial, opt, initial_q);
+  } catch (const PythonErrorPending&) {
+    throw py::error_already_set();
+  }
+}
+
+py::dict result_dict(const gom::Model& model, const gom::TrialResult& r,
+                     const gaitkin::Trial& trial) {
+  py::dict d;
+  const std::size_t n = r.frame_count, k = r.dof_count, s = r.segment_count, mk = r.marker_count;
+  std::vector<double> frame(n), time(n);
+  for (std::size_t f = 0; f < n; ++f) {
+    frame[f] = trial.frame_number(f);
+    time[f] = trial.time_since_first_frame(f);
+  }
+  d["frame"] = py::array_t<double>(n, frame.data());
+  d["time"] = py::array_t<double>(n, time.data());
+  d["coordinate_names"] = names_of(r.coordinate_names);
+  d["coordinates"] = py::array_t<double>({n, k}, r.q.data());
+  py::array_t<bool> translation(k);
+  for (std::size_t j = 0; j < k; ++j)
+    translation.mutable_at(j) = model.is_translation(static_cast<int>(j));
+  d["is_translation"] = translation;
+  py::array_t<double> origins({n, s, std::size_t{3}});
+  py::array_t<double> rotations({n, s, std::size_t{3}, std::size_t{3}});
+  auto o = origins.mutable_unchecked<3>();
+  auto R = rotations.mutable_unchecked<4>();
+  for (std::size_t f = 0; f < n; ++f)
+    for (std::size_t g = 0; g < s; ++g) {
+      const gaitkin::SegmentFramed& p = r.pose(f, g);
+      for (int a = 0; a < 3; ++a) {
+        o(f, g, a) = p.p_lab_origin[a];
+        for (int b = 0; b < 3; ++b) R(f, g, a, b) = p.R_lab_seg(a, b);
+      }
+    }
+  std::vector<std::string> segs;
+  for (const gom::Segment& g : model.segments()) segs.push_back(g.name);
+  d["segment_names"] = names_of(segs);
+  d["origins"] = origins;
+  d["rotations"] = rotations;
+  py::array_t<double> cost(n), rms(n);
+  py::array_t<int> iterations(n), used(n);
+  py::list status;
+  for (std::size_t f = 0; f < n; ++f) {
+    cost.mutable_at(f) = r.frames[f].cost;
+    rms.mutable_at(f) = r.frames[f].rms_mm;
+    iterations.mutable_at(f) = r.frames[f].iterations;
+    used.mutable_at(f) = r.frames[f].markers_used;
+    status.append(gom::to_string(r.frames[f].status));
+  }
+  d["cost"] = cost;
+  d["rms_mm"] = rms;
+  d["iterations"] = iterations;
+  d["markers_used"] = used;
+  d["status"] = status;
+  std::vector<std::string> markers;
+  for (const gom::Marker& m : model.markers()) markers.push_back(m.name);
+  d["marker_names"] = names_of(markers);
+  d["marker_residuals_mm"] = py::array_t<double>({n, mk}, r.marker_residuals_mm.data());
+  return d;
+}
+
+gom::BatchOptions batch_options(const std::string& method, int threads, std::size_t chunk,
+                                int max_iterations) {
+  gom::BatchOptions o;
+  o.method = method_of(method);
+  o.threads = threads;
+  o.chunk_frames = chunk;
+  o.solver.max_iterations = max_iterations;
+  if (max_iterations < 1) gaitkin::detail::throw_expected("max_iterations", ">= 1", max_iterations);
+  return o;
+}
+
+std::vector<double> initial_of(py::object initial, const gom::Model& model,
+                               const gaitkin::Trial& trial) {
+  if (initial.is_none()) return {};
+  const Array a = as_array(initial, "initial");
+  const auto want_k = static_cast<py::ssize_t>(model.dof_count());
+  if (a.ndim() != 2 || a.shape(0) != static_cast<py::ssize_t>(trial.frame_count()) ||
+      a.shape(1) != want_k)
+    throw gaitkin::InvalidArgument(gaitkin::detail::concat("initial: expected an array of shape (",
+                                                           trial.frame_count(), ", ", want_k, ")"));
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+}  // namespace
+
+void bind_gom(py::module_& m) {
+  py::class_<gom::Model>(m, "Model", "a kinematic chain: segments, joints, markers (mm)")
+      .def_property_readonly("segment_names",
+                             [](const gom::Model& g) {
+                               std::vector<std::string> v;
+                               for (const gom::Segment& s : g.segments()) v.push_back(s.name);
+                               return v;
+                             })
+      .def_property_readonly("coordinate_names", &gom::Model::coordinate_names,
+                             "<joint>_<coordinate>, in the order of the coordinates")
+      .def_property_readonly("marker_names",
+                             [](const gom::Model& g) {
+                               std::vector<std::string> v;
+                               for (const gom::Marker& k : g.markers()) v.push_back(k.name);
+                               return v;
+                             })
+      .def_property_readonly("dof_count", &gom::Model::dof_count)
+      .def(
+          "write",
+          [](const gom::Model& g, py::handle path) {
+            gaitkin::io::write_model_json(path_of(path), g);
+          },
+          py::arg("path"), "writes the model as gaitkin's model JSON");
+
+  m.def(
+      "read_model",
+      [](py::handle path) {
+        const std::string p = path_of(path);
+        require_file(p);
+        return gaitkin::io::read_model_json(p);
+      },
+      py::arg("path"), "a chain model from gaitkin's model JSON (docs/gom.md)");
+  m.def(
+      "lower_body_model",
+      [](const std::string& knee, const std::string& ankle) {
+        return gom::lower_body_model(gom::joint_type_from_string(knee),
+                                     gom::joint_type_from_string(ankle));
+      },
+      py::arg("knee") = "hinge", py::arg("ankle") = "universal",
+      "the built-in lower-body chain (the synthetic data set's geometry)");
+
+  py::class_<PyPigGomModel>(m, "PluginGaitModel",
+                            "the Plug-in-Gait lower body as a chain, calibrated for one subject")
+      .def_property_readonly("model", [](const PyPigGomModel& p) { return p.model.model; })
+      .def_property_readonly("static_frames_used",
+                             [](const PyPigGomModel& p) { return p.model.static_frames_used; })
+      .def_property_readonly(
+          "marker_spread_mm",
+          [](const PyPigGomModel& p) {
+            return py::array_t<double>(p.model.marker_spread_mm.size(),
+                                       p.model.marker_spread_mm.data());
+          },
+          "per model marker, the RMS spread (mm) of its segment coordinates over the static "
+          "frames");
+  m.def(
+      "plugin_gait_model",
+      [](const PyTrial& st, py::handle subject, const std::string& knee, const std::string& ankle,
+         bool heel, const std::string& prefix) {
+        gaitkin::SubjectMeasurements s = measurements_from(subject, &st.trial);
+        s = gaitkin::pig_static_calibration(gaitkin::PigModel(s), st.trial, prefix).applied_to(s);
+        gom::PigGomOptions o;
+        o.knee = gom::joint_type_from_string(knee);
+        o.ankle = gom::joint_type_from_string(ankle);
+        o.heel = heel;
+        o.subject_prefix = prefix;
+        std::optional<gom::PigGomModel> calibrated;
+        {
+          py::gil_scoped_release release;
+          calibrated = gom::pig_gom_calibrate(gaitkin::PigModel(s), st.trial, o);
+        }
+        return PyPigGomModel{std::move(*calibrated), prefix};
+      },
+      py::arg("static"), py::arg("subject") = py::none(), py::arg("knee") = "ball",
+      py::arg("ankle") = "universal", py::arg("heel") = true, py::arg("prefix") = "",
+      "the Plug-in-Gait lower body calibrated on a static trial (docs/gom.md)");
+
+  m.def(
+      "solve",
+      [](py::object model, const PyTrial& t, const std::string& method, int threads,
+         std::size_t chunk_frames, int max_iterations, py::object initial, py::object progress) {
+        gom::BatchOptions opt = batch_options(method, threads, chunk_frames, max_iterations);
+        if (py::isinstance<PyPigGomModel>(model)) {
+          const PyPigGomModel& p = model.cast<const PyPigGomModel&>();
+          std::vector<double> q0 = initial_of(initial, p.model.model, t.trial);
+          if (initial.is_none() && opt.method != gom::Method::Segment)
+            q0 = gom::pig_gom_initial_q(p.model, t.trial, p.prefix);
+          gaitkin::LabVerticalOptions vertical;
+          vertical.prefix = p.prefix;
+          const gaitkin::PigProgression prog = gaitkin::pig_progression(
+              t.trial, gaitkin::pig_find_markers(t.trial, p.prefix), 800.0, vertical);
+          const gom::TrialResult r = solve_released(p.model.model, t.trial, opt, q0, progress);
+          py::dict d = result_dict(p.model.model, r, t.trial);
+          py::dict angles =
+              table_to_dict(gom::pig_gom_table(p.model, r, t.trial, prog.R_lab_progression));
+          angles.attr("pop")("frame");
+          angles.attr("pop")("time");
+          d["plugin_gait"] = angles;
+          return d;
+        }
+        const gom::Model& g = model.cast<const gom::Model&>();
+        const std::vector<double> q0 = initial_of(initial, g, t.trial);
+        return result_dict(g, solve_released(g, t.trial, opt, q0, progress), t.trial);
+      },
+      py::arg("model"), py::arg("trial"), py::arg("method") = "analytic", py::arg("threads") = 1,
+      py::arg("chunk_frames") = 100, py::arg("max_iterations") = 50,
+      py::arg("initial") = py::none(), py::arg("progress") = py::none(),
+      "solves every frame of a trial (gom/batch.hpp): a dict of coordinates (frames, dofs; mm "
+      "and radians), origins (frames, segments, 3), rotations (frames, segments, 3, 3), per "
+      "frame cost, rms_mm, iterations, markers_used, status, and marker_residuals_mm; for a "
+      "PluginGaitModel also 'plugin_gait', its outputs by Vicon's names. The GIL is released; "
+      "Ctrl-C stops the solve (KeyboardInterrupt) after the chunk running on the calling thread");
+}
+
+}  // namespace gaitkin_python
