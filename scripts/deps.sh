@@ -11,6 +11,8 @@ GAITKIN_PACKAGES=(
   libceres-dev       # gaitkin::gom (global optimisation)
   catch2             # tests (Catch2 2.13)
   libcli11-dev       # the gaitkin command's parser (CLI11)
+  libsqlite3-dev     # gaitkin batch's database
+  sqlite3 parallel   # its tests: the sqlite3 shell, GNU parallel running shards
   libbenchmark-dev   # benchmarks/
   clang-format       # the style check
   python3-dev pybind11-dev      # the Python package (python/)

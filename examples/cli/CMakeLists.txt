@@ -1,6 +1,8 @@
 # The `gaitkin` command: one file per subcommand, each a thin layer over the public API, parsed
 # by CLI11 (Debian: libcli11-dev, header-only; its imported target's headers are system headers).
 find_package(CLI11 CONFIG REQUIRED)
+# `gaitkin batch`'s database (Debian: libsqlite3-dev; CMake's FindSQLite3).
+find_package(SQLite3 REQUIRED)
 
 add_executable(gaitkin_cli
   main.cpp
@@ -8,6 +10,7 @@ add_executable(gaitkin_cli
   common.cpp
   cmd_agree.cpp
   cmd_angles.cpp
+  cmd_batch.cpp
   cmd_convert.cpp
   cmd_cycles.cpp
   cmd_events.cpp
@@ -21,7 +24,8 @@ add_executable(gaitkin_cli
 set_target_properties(gaitkin_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6
                                              OUTPUT_NAME gaitkin)
 # core and io only: never Ceres (gaitkin::gaitkin would bring gaitkin::gom and its libraries).
-target_link_libraries(gaitkin_cli PRIVATE gaitkin::core gaitkin::io CLI11::CLI11)
+target_link_libraries(gaitkin_cli PRIVATE gaitkin::core gaitkin::io CLI11::CLI11 SQLite::SQLite3
+                                          Threads::Threads)
 target_include_directories(gaitkin_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaitkin_project_options(gaitkin_cli)
 

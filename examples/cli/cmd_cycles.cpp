@@ -2,6 +2,7 @@
 // [--plot cycles.svg] [--summary summary.json]: joint angles cut into gait cycles and
 // normalised onto 0..100 %, with mean and SD per side, a plot and the spatiotemporal
 // parameters.
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -17,16 +18,6 @@
 
 namespace gaitkin::cli {
 namespace {
-
-enum class ColumnSide { Left, Right, Both };
-
-// "LHipAngles_X" is left, "RKneeAngles_Y" right (an L or R before an upper-case letter),
-// anything else both.
-ColumnSide column_side(const std::string& name) {
-  if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R') && name[1] >= 'A' && name[1] <= 'Z')
-    return name[0] == 'L' ? ColumnSide::Left : ColumnSide::Right;
-  return ColumnSide::Both;
-}
 
 // The name without its side letter: "LHipAngles_X" -> "HipAngles_X".
 std::string base_name(const std::string& name) {
@@ -48,11 +39,6 @@ std::string panel_title(const std::string& base) {
   return t + (axis.empty() ? "" : " " + axis) +
          (base.find("Angle") != std::string::npos ? plane : "");
 }
-
-struct SideCurves {
-  std::vector<std::vector<std::vector<double>>> cycles;  // [cycle][column][point]
-  std::vector<CurveStats> stats;                         // [column]
-};
 
 struct CyclesOptions {
   std::string angles, trial, out, plot, summary, up;
@@ -108,30 +94,8 @@ int run_cycles(const CyclesOptions& a) {
     report_vertical(d.info.vertical);
     events = d.events;
   }
-  SideCurves curves[2];
-  std::vector<GaitCycle> cycles[2] = {gait_cycles(events, Side::Left),
-                                      gait_cycles(events, Side::Right)};
-  for (int s = 0; s < 2; ++s) {
-    const ColumnSide mine = s == 0 ? ColumnSide::Left : ColumnSide::Right;
-    for (const GaitCycle& c : cycles[s]) {
-      std::vector<std::vector<double>> per_column;
-      for (std::size_t c_index : columns) {
-        const ColumnSide cs = column_side(table.names[c_index]);
-        per_column.push_back(cs == mine || cs == ColumnSide::Both
-                                 ? normalise_to_cycle(table.columns[c_index], first, c, points)
-                                 : std::vector<double>(points, NAN));
-      }
-      curves[s].cycles.push_back(per_column);
-    }
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      std::vector<std::vector<double>> v;
-      for (const auto& cyc : curves[s].cycles) v.push_back(cyc[k]);
-      curves[s].stats.push_back(v.empty() ? CurveStats{std::vector<double>(points, NAN),
-                                                       std::vector<double>(points, NAN),
-                                                       std::vector<std::size_t>(points, 0)}
-                                          : curve_stats(v));
-    }
-  }
+  const std::array<SideCycles, 2> curves = cut_cycles(table, columns, first, events, points);
+  const std::array<std::vector<GaitCycle>, 2> cycles = {curves[0].cycles, curves[1].cycles};
   const std::vector<double> percent = linspace(0, 100, points);
 
   io::detail::write_output(out, [&](std::ostream& os) {
@@ -150,9 +114,9 @@ int run_cycles(const CyclesOptions& a) {
         }
         os << line << '\n';
       };
-      for (std::size_t n = 0; n < curves[s].cycles.size(); ++n)
+      for (std::size_t n = 0; n < curves[s].curves.size(); ++n)
         for (std::size_t k = 0; k < points; ++k)
-          row(std::to_string(n + 1), k, [&](std::size_t c) { return curves[s].cycles[n][c][k]; });
+          row(std::to_string(n + 1), k, [&](std::size_t c) { return curves[s].curves[n][c][k]; });
       if (curves[s].cycles.empty()) continue;
       for (std::size_t k = 0; k < points; ++k)
         row("mean", k, [&](std::size_t c) { return curves[s].stats[c].mean[k]; });

@@ -29,8 +29,9 @@ void process_markers(Trial& trial, const MarkerSteps& steps, const char* who) {
     const GapFillReport r = spline_fill_gaps(trial, o);
     std::size_t left = 0;
     for (const auto& m : r.markers) left += m.missing_frames();
-    std::fprintf(stderr, "%s: filled %zu marker frames in %zu markers; %zu still missing\n", who,
-                 r.filled_frames(), r.markers.size(), left);
+    if (who)
+      std::fprintf(stderr, "%s: filled %zu marker frames in %zu markers; %zu still missing\n", who,
+                   r.filled_frames(), r.markers.size(), left);
   }
   if (!sos) return;
   const std::size_t frames = trial.frame_count();
@@ -50,6 +51,7 @@ void process_markers(Trial& trial, const MarkerSteps& steps, const char* who) {
       }
     }
   }
+  if (!who) return;
   std::fprintf(stderr,
                "%s: %zu points filtered (%s-pass, design order %d, %g Hz at %g Hz), %zu runs,"
                " %zu frames in runs too short to filter kept raw\n",

@@ -23,6 +23,7 @@ struct Command;
 
 /// Each adds its subcommand with its options to `app` and returns what runs it.
 Command add_agree(CLI::App& app);
+Command add_batch(CLI::App& app);
 Command add_angles(CLI::App& app);
 Command add_convert(CLI::App& app);
 Command add_cycles(CLI::App& app);
@@ -37,7 +38,8 @@ std::string short_decimal(double v, int decimals);
 
 /// The marker pre-processing of `filter` and `angles` (cmd_filter.cpp): spline gap filling
 /// (fill_gaps > 0) then zero-phase Butterworth filtering (cutoff_hz > 0) of the markers, or of
-/// every point with `all_points`; one line per step on stderr, starting with `who`.
+/// every point with `all_points`; one line per step on stderr, starting with `who` (none when
+/// `who` is null).
 struct MarkerSteps {
   long fill_gaps = 0;
   double cutoff_hz = 0;
@@ -54,18 +56,18 @@ int run_angles_gom_module(const AnglesOptions& o, const Trial& trial);
 // ---- common.cpp: compiled into the executable and into the gom module ----------------------
 
 /// The subject of `gaitkin angles`: --subject, else TRIAL's PROCESSING group; with --static,
-/// the static calibration run, reported on stderr and applied.
+/// the static calibration run, reported on stderr (unless `quiet`) and applied.
 struct AnglesSubject {
   SubjectMeasurements measurements;
   std::optional<Trial> static_trial;  ///< the --static trial, when given
 };
-AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial);
+AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool quiet = false);
 /// The subject prefix markers are looked up with in `trial`: --prefix when given, else the
 /// one prefix of a single-subject C3D file (SUBJECTS:LABEL_PREFIXES), else none (common.cpp).
 std::string marker_prefix(const AnglesOptions& o, const Trial& trial);
 /// Reads a trial (io::read_trial()) and says on stderr what the reader tolerated in it
-/// (Trial::warnings), one "warning: PATH: ..." line each.
-Trial read_input(const std::string& path);
+/// (Trial::warnings), one "warning: PATH: ..." line each (none when `quiet`).
+Trial read_input(const std::string& path, bool quiet = false);
 /// Writes a trial (io::write_trial()) and says on stderr, one "WHO: ..." line each, which
 /// points a CSV, TRC or MOT output renamed (duplicate or empty labels).
 void write_output(const Trial& trial, const std::string& path, const char* who);

@@ -84,7 +84,7 @@ std::string marker_prefix(const AnglesOptions& o, const Trial& trial) {
   return prefixes.size() == 1 ? prefixes[0] : std::string();
 }
 
-AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
+AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool quiet) {
   AnglesSubject out;
   SubjectMeasurements& m = out.measurements;
   if (!o.subject.empty()) {
@@ -100,13 +100,16 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
     throw InvalidArgument("'" + o.trial +
                           "' holds no subject measurements (no PROCESSING group): give --subject");
   if (o.static_path.empty()) return out;
-  out.static_trial = read_input(o.static_path);
+  out.static_trial = read_input(o.static_path, quiet);
   const Trial& st = *out.static_trial;
   const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, marker_prefix(o, st));
-  std::fprintf(stderr,
-               "static calibration from %s (frames used: L %zu, R %zu; pelvis within %.1f mm of "
-               "its mean):\n",
-               o.static_path.c_str(), cal.frames_used[0], cal.frames_used[1], cal.pelvis_travel_mm);
+  std::FILE* log = quiet ? nullptr : stderr;
+  if (log)
+    std::fprintf(log,
+                 "static calibration from %s (frames used: L %zu, R %zu; pelvis within %.1f mm of "
+                 "its mean):\n",
+                 o.static_path.c_str(), cal.frames_used[0], cal.frames_used[1],
+                 cal.pelvis_travel_mm);
   const char* names[4] = {measurement::kLeftStaticPlantFlex, measurement::kLeftStaticRotOff,
                           measurement::kRightStaticPlantFlex, measurement::kRightStaticRotOff};
   const double values[4] = {cal.static_plant_flex[0], cal.static_rot_off[0],
@@ -115,12 +118,11 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
                          cal.static_plant_flex_sd[1], cal.static_rot_off_sd[1]};
   for (int i = 0; i < 4; ++i) {
     const auto before = m.get(names[i]);
-    if (before)
-      std::fprintf(stderr,
-                   "  %-22s %.10f rad, per-frame SD %.1e  (subject: %.10f, difference %.2e)\n",
+    if (log && before)
+      std::fprintf(log, "  %-22s %.10f rad, per-frame SD %.1e  (subject: %.10f, difference %.2e)\n",
                    names[i], values[i], sds[i], *before, values[i] - *before);
-    else
-      std::fprintf(stderr, "  %-22s %.10f rad, per-frame SD %.1e  (subject: none)\n", names[i],
+    else if (log)
+      std::fprintf(log, "  %-22s %.10f rad, per-frame SD %.1e  (subject: none)\n", names[i],
                    values[i], sds[i]);
     if (!std::isfinite(values[i]))
       throw InvalidArgument("static calibration: no frame of '" + o.static_path +
@@ -130,10 +132,11 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial) {
   return out;
 }
 
-Trial read_input(const std::string& path) {
+Trial read_input(const std::string& path, bool quiet) {
   Trial t = io::read_trial(path);
-  for (const std::string& w : t.warnings)
-    std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
+  if (!quiet)
+    for (const std::string& w : t.warnings)
+      std::fprintf(stderr, "warning: %s: %s\n", path.c_str(), w.c_str());
   return t;
 }
 

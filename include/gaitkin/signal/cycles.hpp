@@ -1,7 +1,8 @@
 /// @file signal/cycles.hpp
 /// Per-cycle work on a trial with gait events: spatiotemporal parameters per side and cycle
-/// and their means, time normalisation of a signal onto each cycle (0..100 %), and cycle
-/// statistics (mean and SD per normalised point, across cycles and across trials).
+/// and their means, time normalisation of a signal onto each cycle (0..100 %), cycle
+/// statistics (mean and SD per normalised point, across cycles and across trials), and a
+/// table's columns cut into each side's cycles (cut_cycles()).
 ///
 /// Definitions (Vicon Nexus / Plug-in-Gait "Gait Cycle Parameters", Perry 1992): a cycle of
 /// side X runs from a foot strike of X to the next foot strike of X (gait_cycles()).
@@ -20,6 +21,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -30,6 +32,7 @@
 #include "gaitkin/error.hpp"
 #include "gaitkin/signal/events.hpp"
 #include "gaitkin/signal/spline.hpp"
+#include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin {
@@ -228,6 +231,62 @@ inline CurveStats across_trials(const std::vector<CurveStats>& trials) {
   std::vector<std::vector<double>> means;
   for (const auto& t : trials) means.push_back(t.mean);
   return curve_stats(means);
+}
+
+/// Which side's cycles cut a column, by Plug-in-Gait's names: an L or R followed by an
+/// upper-case letter is that side's ("LHipAngles_X", "RKneeMoment_Y"); any other name
+/// ("CentreOfMass_X") is cut by both sides' cycles.
+enum class ColumnSide { Left, Right, Both };
+
+inline ColumnSide column_side(const std::string& name) {
+  if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R') && name[1] >= 'A' && name[1] <= 'Z')
+    return name[0] == 'L' ? ColumnSide::Left : ColumnSide::Right;
+  return ColumnSide::Both;
+}
+
+/// One side's cycles of a table (cut_cycles()).
+struct SideCycles {
+  std::vector<GaitCycle> cycles;
+  /// [cycle][column][point]: the columns normalised onto each cycle; all NaN for a column of
+  /// the other side
+  std::vector<std::vector<std::vector<double>>> curves;
+  std::vector<CurveStats> stats;  ///< [column]: mean and SD over the cycles (NaN: no cycle)
+};
+
+/// The columns `columns` of `table` (one row per frame, the first row frame `first_frame`) cut
+/// into each side's gait cycles of `events` ([Left, Right]) and normalised onto `points`
+/// points (normalise_to_cycle()), with their statistics. A column is cut by its own side's
+/// cycles only (column_side()); the other side's curves of it are NaN.
+inline std::array<SideCycles, 2> cut_cycles(const Table& table,
+                                            const std::vector<std::size_t>& columns,
+                                            int first_frame, const std::vector<GaitEvent>& events,
+                                            std::size_t points) {
+  std::array<SideCycles, 2> out;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int s = 0; s < 2; ++s) {
+    SideCycles& side = out[static_cast<std::size_t>(s)];
+    side.cycles = gait_cycles(events, s == 0 ? Side::Left : Side::Right);
+    const ColumnSide mine = s == 0 ? ColumnSide::Left : ColumnSide::Right;
+    for (const GaitCycle& c : side.cycles) {
+      std::vector<std::vector<double>> per_column;
+      for (std::size_t k : columns) {
+        const ColumnSide cs = column_side(table.names.at(k));
+        per_column.push_back(cs == mine || cs == ColumnSide::Both
+                                 ? normalise_to_cycle(table.columns[k], first_frame, c, points)
+                                 : std::vector<double>(points, nan));
+      }
+      side.curves.push_back(std::move(per_column));
+    }
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      std::vector<std::vector<double>> v;
+      for (const auto& cyc : side.curves) v.push_back(cyc[k]);
+      side.stats.push_back(v.empty() ? CurveStats{std::vector<double>(points, nan),
+                                                  std::vector<double>(points, nan),
+                                                  std::vector<std::size_t>(points, 0)}
+                                     : curve_stats(v));
+    }
+  }
+  return out;
 }
 
 }  // namespace gaitkin

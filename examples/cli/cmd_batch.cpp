@@ -1,0 +1,846 @@
+// gaitkin batch MANIFEST.csv|FOLDER --out results.sqlite [--jobs N] [--shard I/N] [pipeline
+// options]: every trial of an archive through the same pipeline (markers, Plug-in-Gait, optional
+// kinetics, events, cycles, spatiotemporal parameters) into one SQLite database, resumable and
+// failure-isolated; `gaitkin batch merge SHARD.sqlite... --out results.sqlite` combines shards.
+// The schema, the folder rule and the queries are docs/batch.md.
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <cstdio>
+#include <ctime>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "gaitkin/io/detail/file.hpp"
+#include "gaitkin/io/detail/text.hpp"
+#include "gaitkin/io/force_plates.hpp"
+#include "gaitkin/io/trial_io.hpp"
+#include "gaitkin/pig.hpp"
+#include "gaitkin/signal/cycles.hpp"
+#include "gaitkin/signal/events.hpp"
+#include "gaitkin/version.hpp"
+#include "sqlite.hpp"
+
+namespace gaitkin::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The schema this gaitkin writes (docs/batch.md); a database of another version is refused.
+constexpr int kSchemaVersion = 1;
+
+const char* const kSchema = R"SQL(
+CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS trials (
+  trial_id INTEGER PRIMARY KEY,
+  path TEXT NOT NULL UNIQUE,
+  content_hash TEXT NOT NULL,
+  options_hash TEXT NOT NULL,
+  options TEXT NOT NULL,
+  subject TEXT,
+  static TEXT,
+  visit TEXT,
+  condition TEXT,
+  attributes TEXT NOT NULL,
+  status TEXT NOT NULL CHECK (status IN ('ok', 'failed')),
+  error TEXT,
+  warnings TEXT,
+  gaitkin_version TEXT NOT NULL,
+  frames INTEGER,
+  rate REAL,
+  first_frame INTEGER,
+  events_source TEXT,
+  processed_at TEXT NOT NULL,
+  seconds REAL
+);
+CREATE INDEX IF NOT EXISTS trials_visit_condition ON trials (visit, condition);
+CREATE TABLE IF NOT EXISTS events (
+  trial_id INTEGER NOT NULL REFERENCES trials (trial_id) ON DELETE CASCADE,
+  side TEXT NOT NULL,
+  type TEXT NOT NULL,
+  frame REAL NOT NULL,
+  source TEXT NOT NULL
+);
+CREATE INDEX IF NOT EXISTS events_trial ON events (trial_id);
+CREATE TABLE IF NOT EXISTS cycles (
+  trial_id INTEGER NOT NULL REFERENCES trials (trial_id) ON DELETE CASCADE,
+  side TEXT NOT NULL,
+  cycle INTEGER NOT NULL,
+  variable TEXT NOT NULL,
+  percent REAL NOT NULL,
+  value REAL,
+  PRIMARY KEY (trial_id, side, cycle, variable, percent)
+) WITHOUT ROWID;
+CREATE TABLE IF NOT EXISTS spatiotemporal (
+  trial_id INTEGER NOT NULL REFERENCES trials (trial_id) ON DELETE CASCADE,
+  side TEXT NOT NULL,
+  cycle INTEGER,
+  parameter TEXT NOT NULL,
+  value REAL
+);
+CREATE INDEX IF NOT EXISTS spatiotemporal_trial ON spatiotemporal (trial_id);
+)SQL";
+
+// ---- the database ------------------------------------------------------------------------------
+
+// Opens `path` for writing: WAL journal (a kill at any moment leaves the committed trials and
+// nothing else), foreign keys on, the schema created or its version checked.
+std::unique_ptr<SqliteDatabase> open_results(const std::string& path) {
+  auto db = std::make_unique<SqliteDatabase>(path, true);
+  db->exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON;");
+  db->exec("BEGIN IMMEDIATE");
+  db->exec(kSchema);
+  SqliteStatement get = db->prepare("SELECT value FROM meta WHERE key = 'schema_version'");
+  if (get.step()) {
+    const std::string v = get.text(0);
+    if (v != std::to_string(kSchemaVersion)) {
+      db->exec("ROLLBACK");
+      throw InvalidArgument("'" + path + "' has schema version " + v + "; this gaitkin (" +
+                            version_string() + ") writes version " +
+                            std::to_string(kSchemaVersion) +
+                            ": use a new --out, or the gaitkin that made it");
+    }
+  } else {
+    SqliteStatement put = db->prepare("INSERT INTO meta (key, value) VALUES (?, ?)");
+    put.bind(1, "schema_version").bind(2, std::to_string(kSchemaVersion)).run();
+    put.bind(1, "created_by").bind(2, std::string("gaitkin ") + version_string()).run();
+  }
+  get.reset();
+  db->exec("COMMIT");
+  return db;
+}
+
+// ---- the manifest ----------------------------------------------------------------------------
+
+struct TrialRow {
+  std::string trial, subject, static_path, visit, condition;
+  std::vector<std::pair<std::string, std::string>> attributes;  // the extra columns, in order
+  std::string source;                                           // "manifest.csv line 3"
+};
+
+// `p` against `base` when relative, made absolute and lexically normal: a trial's key in the
+// database is the same whatever the folder the batch runs from.
+std::string resolve(const std::string& p, const fs::path& base) {
+  if (p.empty()) return p;
+  const fs::path path(p);
+  return fs::absolute(path.is_absolute() ? path : base / path).lexically_normal().string();
+}
+
+std::vector<TrialRow> read_manifest(const std::string& path) {
+  const std::string text = io::detail::read_file_text(path);
+  const std::vector<io::detail::Line> lines = io::detail::split_lines(text);
+  std::vector<TrialRow> rows;
+  std::vector<std::string> header;
+  const fs::path base = fs::path(path).parent_path();
+  for (const io::detail::Line& line : lines) {
+    if (io::detail::is_blank(line.text, ',') || line.text[0] == '#') continue;
+    std::vector<std::string> cells = io::detail::split_cells(line, ',', true, path);
+    for (std::string& c : cells) c = std::string(io::detail::trim(c));
+    if (header.empty()) {
+      header = cells;
+      if (std::find(header.begin(), header.end(), "trial") == header.end())
+        throw FormatError(path, line.number,
+                          "expected a header with a 'trial' column (trial,subject,static,visit,"
+                          "condition, then any columns of your own)",
+                          "line");
+      std::set<std::string> seen;
+      for (const std::string& h : header)
+        if (h.empty() || !seen.insert(h).second)
+          throw FormatError(path, line.number, "empty or repeated column name '" + h + "'", "line");
+      continue;
+    }
+    if (cells.size() > header.size())
+      throw FormatError(path, line.number,
+                        "expected at most " + std::to_string(header.size()) + " cells, got " +
+                            std::to_string(cells.size()),
+                        "line");
+    cells.resize(header.size());
+    TrialRow r;
+    r.source = path + " line " + std::to_string(line.number);
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      const std::string& h = header[c];
+      if (h == "trial")
+        r.trial = resolve(cells[c], base);
+      else if (h == "subject")
+        r.subject = resolve(cells[c], base);
+      else if (h == "static")
+        r.static_path = resolve(cells[c], base);
+      else if (h == "visit")
+        r.visit = cells[c];
+      else if (h == "condition")
+        r.condition = cells[c];
+      else
+        r.attributes.emplace_back(h, cells[c]);
+    }
+    if (r.trial.empty()) throw FormatError(path, line.number, "the 'trial' cell is empty", "line");
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+bool is_c3d(const fs::path& p) {
+  return gaitkin::detail::ascii_lower(p.extension().string()) == ".c3d";
+}
+
+// The folder rule (docs/batch.md): in every folder under `root` holding .c3d files, the one
+// whose name contains "static" (any case) is the static trial and the one .vsk the subject;
+// every other .c3d is a trial, its visit the folder's path under `root`. A folder with two
+// static trials or two .vsk files is an error naming it.
+std::vector<TrialRow> scan_folder(const std::string& root) {
+  std::map<fs::path, std::vector<fs::path>> by_folder;
+  for (const fs::directory_entry& e :
+       fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied))
+    if (e.is_regular_file()) by_folder[e.path().parent_path()].push_back(e.path());
+  std::vector<TrialRow> rows;
+  for (auto& [folder, files] : by_folder) {
+    std::sort(files.begin(), files.end());
+    std::vector<fs::path> statics, vsks, trials;
+    for (const fs::path& f : files) {
+      const std::string name = gaitkin::detail::ascii_lower(f.filename().string());
+      if (gaitkin::detail::ascii_lower(f.extension().string()) == ".vsk")
+        vsks.push_back(f);
+      else if (is_c3d(f))
+        (name.find("static") != std::string::npos ? statics : trials).push_back(f);
+    }
+    if (trials.empty()) continue;
+    if (statics.size() > 1 || vsks.size() > 1)
+      throw InvalidArgument("'" + folder.string() + "' holds " + std::to_string(statics.size()) +
+                            " static trials and " + std::to_string(vsks.size()) +
+                            " .vsk files: the folder rule needs at most one of each (write a "
+                            "manifest instead)");
+    const std::string visit = fs::relative(folder, root).lexically_normal().string();
+    for (const fs::path& t : trials) {
+      TrialRow r;
+      r.trial = resolve(t.string(), {});
+      r.subject = vsks.empty() ? std::string() : resolve(vsks[0].string(), {});
+      r.static_path = statics.empty() ? std::string() : resolve(statics[0].string(), {});
+      r.visit = visit == "." ? std::string() : visit;
+      r.source = "folder " + folder.string();
+      rows.push_back(std::move(r));
+    }
+  }
+  return rows;
+}
+
+// ---- hashes ------------------------------------------------------------------------------------
+
+// FNV-1a, 64 bits: the identity of a trial's inputs (not a security hash; docs/batch.md).
+struct Fnv1a {
+  std::uint64_t h = 14695981039346656037ull;
+  void add(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= b[i];
+      h *= 1099511628211ull;
+    }
+  }
+  void add(const std::string& s) {
+    add(s.data(), s.size());
+    const char zero = 0;
+    add(&zero, 1);
+  }
+  std::string hex() const {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+  }
+};
+
+// The hash of the trial's, the subject file's and the static trial's contents.
+std::string content_hash(const TrialRow& r) {
+  Fnv1a f;
+  for (const std::string* p : {&r.trial, &r.subject, &r.static_path}) {
+    if (p->empty()) {
+      f.add(std::string("-"));
+      continue;
+    }
+    const std::vector<std::uint8_t> bytes = io::detail::read_file_bytes(*p);
+    f.add(bytes.data(), bytes.size());
+    f.add(std::to_string(bytes.size()));
+  }
+  return f.hex();
+}
+
+// ---- the pipeline ------------------------------------------------------------------------------
+
+struct BatchOptions {
+  std::string input, out, shard, up, body = "lower";
+  int jobs = 0;
+  bool kinetics = false;
+  long fill_gaps = 0;
+  double cutoff_hz = 0;
+  int order = 2;
+  long points = 101;
+  std::size_t shard_index = 0, shard_count = 1;  // 0-based index of --shard I/N
+};
+
+// The options that change a trial's results, as canonical JSON: a trial is redone when they do.
+std::string options_json(const BatchOptions& o) {
+  nlohmann::ordered_json j;
+  j["body"] = o.body;
+  j["kinetics"] = o.kinetics;
+  j["fill_gaps"] = o.fill_gaps;
+  j["cutoff_hz"] = o.cutoff_hz;
+  j["order"] = o.order;
+  j["points"] = o.points;
+  j["up"] = o.up;
+  j["events"] = "stored, else detected from the markers";
+  j["gaitkin"] = version_string();
+  return j.dump();
+}
+
+struct TrialResult {
+  std::size_t index = 0;  // in the run's trial list
+  TrialRow row;
+  std::string hash;
+  bool skipped = false, ok = false;
+  std::string error;
+  std::vector<std::string> warnings;
+  std::size_t frames = 0;
+  double rate = 0;
+  int first_frame = 1;
+  std::string events_source;
+  std::vector<GaitEvent> events;
+  std::vector<std::string> variables;
+  std::array<SideCycles, 2> cycles;
+  Spatiotemporal spatiotemporal;
+  double seconds = 0;
+};
+
+// The columns a batch cuts into cycles: the angles, and the kinetics when computed.
+std::vector<std::size_t> cycle_columns(const Table& t) {
+  std::vector<std::size_t> out;
+  for (std::size_t c = 0; c < t.column_count(); ++c) {
+    const std::string& n = t.names[c];
+    if (n.find("Angle") != std::string::npos || n.find("Moment") != std::string::npos ||
+        n.find("Power") != std::string::npos || n.find("Force") != std::string::npos)
+      out.push_back(c);
+  }
+  return out;
+}
+
+void run_pipeline(const BatchOptions& o, TrialResult& r) {
+  Trial trial = read_input(r.row.trial, true);
+  r.warnings = trial.warnings;
+  r.frames = trial.frame_count();
+  r.rate = trial.rate;
+  r.first_frame = trial.first_frame;
+  MarkerSteps steps;
+  steps.fill_gaps = o.fill_gaps;
+  steps.cutoff_hz = o.cutoff_hz;
+  steps.order = o.order;
+  process_markers(trial, steps, nullptr);
+  AnglesOptions a;
+  a.trial = r.row.trial;
+  a.subject = r.row.subject;
+  a.static_path = r.row.static_path;
+  const PigModel model(angles_subject(a, trial, true).measurements);
+  PigTrialOptions po;
+  po.body = o.body == "full" ? PigBody::Full : PigBody::Lower;
+  po.subject_prefix = marker_prefix(a, trial);
+  po.up = stated_up(o.up);
+  po.keep_frames = o.kinetics;
+  PigTrialResult pig = pig_run_trial(model, trial, po);
+  if (o.kinetics) {
+    const std::vector<ForcePlate> plates = io::read_force_plates(trial);
+    if (!plates.empty()) {
+      PigKineticsOptions ko;
+      ko.trial = po;
+      const PigKineticsResult k = pig_run_kinetics(model, trial, plates, ko, &pig);
+      for (std::size_t c = 2; c < k.table.column_count(); ++c) {
+        pig.table.names.push_back(k.table.names[c]);
+        pig.table.columns.push_back(k.table.columns[c]);
+      }
+    } else {
+      r.warnings.push_back("--kinetics: the trial has no force plates; kinematics only");
+    }
+  }
+  // Events as `gaitkin cycles` takes them: stored, else detected from the markers.
+  EventDetectionOptions detection;
+  detection.up = stated_up(o.up);
+  r.events = gait_events_from_trial(trial);
+  r.events_source = "stored";
+  if (r.events.empty()) {
+    r.events = detect_gait_events(trial, detection).events;
+    r.events_source = "detected";
+  }
+  const std::vector<std::size_t> cols = cycle_columns(pig.table);
+  for (std::size_t c : cols) r.variables.push_back(pig.table.names[c]);
+  r.cycles =
+      cut_cycles(pig.table, cols, trial.first_frame, r.events, static_cast<std::size_t>(o.points));
+  r.spatiotemporal = spatiotemporal(trial, r.events, detection);
+}
+
+// ---- writing a trial ---------------------------------------------------------------------------
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string attributes_json(const TrialRow& r) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [k, v] : r.attributes) j[k] = v;
+  return j.dump();
+}
+
+const std::array<std::pair<const char*, double SpatiotemporalCycle::*>, 10> kParameters = {{
+    {"stride_time_s", &SpatiotemporalCycle::stride_time_s},
+    {"cadence_steps_per_min", &SpatiotemporalCycle::cadence_steps_per_min},
+    {"stride_length_mm", &SpatiotemporalCycle::stride_length_mm},
+    {"walking_speed_mm_per_s", &SpatiotemporalCycle::walking_speed_mm_s},
+    {"step_length_mm", &SpatiotemporalCycle::step_length_mm},
+    {"step_time_s", &SpatiotemporalCycle::step_time_s},
+    {"stance_pct", &SpatiotemporalCycle::stance_pct},
+    {"swing_pct", &SpatiotemporalCycle::swing_pct},
+    {"double_support_s", &SpatiotemporalCycle::double_support_s},
+    {"double_support_pct", &SpatiotemporalCycle::double_support_pct},
+}};
+
+class ResultWriter {
+ public:
+  ResultWriter(SqliteDatabase& db, std::string options, std::string options_hash)
+      : db_(db),
+        options_(std::move(options)),
+        options_hash_(std::move(options_hash)),
+        del_(db.prepare("DELETE FROM trials WHERE path = ?")),
+        trial_(db.prepare(
+            "INSERT INTO trials (path, content_hash, options_hash, options, subject, static, "
+            "visit, condition, attributes, status, error, warnings, gaitkin_version, frames, "
+            "rate, first_frame, events_source, processed_at, seconds) VALUES (?, ?, ?, ?, ?, ?, "
+            "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")),
+        event_(db.prepare(
+            "INSERT INTO events (trial_id, side, type, frame, source) VALUES (?, ?, ?, ?, ?)")),
+        cycle_(db.prepare("INSERT INTO cycles (trial_id, side, cycle, variable, percent, value) "
+                          "VALUES (?, ?, ?, ?, ?, ?)")),
+        st_(db.prepare("INSERT INTO spatiotemporal (trial_id, side, cycle, parameter, value) "
+                       "VALUES (?, ?, ?, ?, ?)")) {}
+
+  // One transaction: the trial's old rows (cascading to its events, cycles, parameters) out,
+  // the new ones in.
+  void write(const TrialResult& r, std::size_t points) {
+    db_.exec("BEGIN IMMEDIATE");
+    try {
+      del_.bind(1, r.row.trial).run();
+      trial_.bind(1, r.row.trial).bind(2, r.hash).bind(3, options_hash_).bind(4, options_);
+      r.row.subject.empty() ? trial_.bind_null(5) : trial_.bind(5, r.row.subject);
+      r.row.static_path.empty() ? trial_.bind_null(6) : trial_.bind(6, r.row.static_path);
+      trial_.bind(7, r.row.visit).bind(8, r.row.condition).bind(9, attributes_json(r.row));
+      trial_.bind(10, r.ok ? "ok" : "failed");
+      r.ok ? trial_.bind_null(11) : trial_.bind(11, r.error);
+      trial_.bind(12, nlohmann::json(r.warnings).dump()).bind(13, version_string());
+      if (r.ok) {
+        trial_.bind(14, r.frames).bind(15, r.rate).bind(16, r.first_frame);
+        trial_.bind(17, r.events_source);
+      } else {
+        for (int k = 14; k <= 17; ++k) trial_.bind_null(k);
+      }
+      trial_.bind(18, utc_now()).bind(19, r.seconds);
+      trial_.run();
+      const std::int64_t id = db_.last_insert_rowid();
+      if (r.ok) write_results(id, r, points);
+      db_.exec("COMMIT");
+    } catch (...) {
+      db_.exec("ROLLBACK");
+      throw;
+    }
+  }
+
+ private:
+  void write_results(std::int64_t id, const TrialResult& r, std::size_t points) {
+    for (const GaitEvent& e : r.events) {
+      event_.bind(1, id).bind(2, side_name(e.side)).bind(3, event_label(e.type));
+      event_.bind(4, e.frame).bind(5, event_source_name(e.source)).run();
+    }
+    const std::vector<double> percent = linspace(0, 100, points);
+    for (int s = 0; s < 2; ++s) {
+      const SideCycles& side = r.cycles[static_cast<std::size_t>(s)];
+      const char* name = s == 0 ? "Left" : "Right";
+      const ColumnSide mine = s == 0 ? ColumnSide::Left : ColumnSide::Right;
+      for (std::size_t n = 0; n < side.curves.size(); ++n)
+        for (std::size_t v = 0; v < r.variables.size(); ++v) {
+          const ColumnSide cs = column_side(r.variables[v]);
+          if (cs != mine && cs != ColumnSide::Both) continue;  // the other side's column
+          for (std::size_t k = 0; k < points; ++k) {
+            cycle_.bind(1, id).bind(2, name).bind(3, n + 1).bind(4, r.variables[v]);
+            cycle_.bind(5, percent[k]).bind(6, side.curves[n][v][k]).run();
+          }
+        }
+      const SpatiotemporalSide& st = s == 0 ? r.spatiotemporal.left : r.spatiotemporal.right;
+      for (std::size_t n = 0; n <= st.cycles.size(); ++n) {
+        const SpatiotemporalCycle& c = n < st.cycles.size() ? st.cycles[n] : st.mean;
+        for (const auto& [param, member] : kParameters) {
+          st_.bind(1, id).bind(2, name);
+          n < st.cycles.size() ? st_.bind(3, n + 1) : st_.bind_null(3);  // NULL: the mean
+          st_.bind(4, param).bind(5, c.*member).run();
+        }
+      }
+    }
+  }
+
+  SqliteDatabase& db_;
+  std::string options_, options_hash_;
+  SqliteStatement del_, trial_, event_, cycle_, st_;
+};
+
+// ---- progress ----------------------------------------------------------------------------------
+
+class Progress {
+ public:
+  Progress(std::size_t total, bool bar)
+      : total_(total), bar_(bar), start_(std::chrono::steady_clock::now()) {}
+  void done(const TrialResult& r) {
+    ++count_;
+    if (r.skipped)
+      ++skipped_;
+    else if (!r.ok)
+      ++failed_;
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (!bar_) {
+      if (r.skipped)
+        std::fprintf(stderr, "batch: %zu/%zu skipped %s (unchanged)\n", count_, total_,
+                     r.row.trial.c_str());
+      else if (r.ok)
+        std::fprintf(stderr, "batch: %zu/%zu ok %s (%.3f s)\n", count_, total_, r.row.trial.c_str(),
+                     r.seconds);
+      else
+        std::fprintf(stderr, "batch: %zu/%zu FAILED %s: %s\n", count_, total_, r.row.trial.c_str(),
+                     r.error.c_str());
+      return;
+    }
+    const double rate = secs > 0 ? static_cast<double>(count_) / secs : 0.0;
+    const double left = rate > 0 ? static_cast<double>(total_ - count_) / rate : 0.0;
+    const int width = 30;
+    const int filled = static_cast<int>(width * count_ / std::max<std::size_t>(total_, 1));
+    std::fprintf(stderr, "\rbatch [%.*s%*s] %zu/%zu trials, %zu failed, %.1f/s, %.0f s left ",
+                 filled, "##############################", width - filled, "", count_, total_,
+                 failed_, rate, left);
+    if (count_ == total_) std::fprintf(stderr, "\n");
+  }
+  std::size_t failed() const { return failed_; }
+  std::size_t skipped() const { return skipped_; }
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  std::size_t total_, count_ = 0, failed_ = 0, skipped_ = 0;
+  bool bar_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// ---- the run -----------------------------------------------------------------------------------
+
+std::size_t shard_of(const std::string& path, std::size_t n) {
+  Fnv1a f;
+  f.add(path);
+  return static_cast<std::size_t>(f.h % n);
+}
+
+int run_batch(BatchOptions o) {
+  if (o.input.empty()) throw UsageError("MANIFEST is required (see gaitkin batch --help)");
+  if (o.out.empty()) throw UsageError("--out is required (see gaitkin batch --help)");
+  if (o.cutoff_hz <= 0 && o.order != 2)
+    throw UsageError("--order goes with --cutoff (no filter is run without a cut-off)");
+  if (!o.shard.empty()) {
+    const auto slash = o.shard.find('/');
+    long i = 0, n = 0;
+    try {
+      if (slash == std::string::npos) throw std::invalid_argument("no slash");
+      std::size_t used = 0;
+      i = std::stol(o.shard.substr(0, slash), &used);
+      if (used != slash) throw std::invalid_argument("junk");
+      n = std::stol(o.shard.substr(slash + 1), &used);
+      if (used != o.shard.size() - slash - 1) throw std::invalid_argument("junk");
+    } catch (const std::exception&) {
+      throw UsageError("--shard: expected I/N (e.g. 2/8), got '" + o.shard + "'");
+    }
+    if (n < 1 || i < 1 || i > n)
+      throw UsageError("--shard: expected 1 <= I <= N, got '" + o.shard + "'");
+    o.shard_index = static_cast<std::size_t>(i - 1);
+    o.shard_count = static_cast<std::size_t>(n);
+  }
+  std::error_code ec;
+  const bool folder = fs::is_directory(o.input, ec);
+  std::vector<TrialRow> rows = folder ? scan_folder(o.input) : read_manifest(o.input);
+  // Duplicates (the same trial twice) run once.
+  std::vector<TrialRow> unique;
+  std::map<std::string, std::string> first_source;
+  std::size_t duplicates = 0;
+  for (TrialRow& r : rows) {
+    auto [it, fresh] = first_source.emplace(r.trial, r.source);
+    if (!fresh) {
+      std::fprintf(stderr, "batch: %s repeats %s (%s): run once\n", r.source.c_str(),
+                   r.trial.c_str(), it->second.c_str());
+      ++duplicates;
+      continue;
+    }
+    if (shard_of(r.trial, o.shard_count) == o.shard_index) unique.push_back(std::move(r));
+  }
+  for (const TrialRow& r : unique)
+    if (r.trial == o.out || (fs::exists(o.out, ec) && fs::equivalent(r.trial, o.out, ec)))
+      throw UsageError("--out is one of the trials; gaitkin never overwrites its input");
+
+  auto db = open_results(o.out);
+  const std::string options = options_json(o);
+  Fnv1a oh;
+  oh.add(options);
+  const std::string options_hash = oh.hex();
+  // The finished trials: path -> content hash, for those done with these options.
+  std::map<std::string, std::string> finished;
+  {
+    SqliteStatement q = db->prepare(
+        "SELECT path, content_hash FROM trials WHERE status = 'ok' AND options_hash = ?");
+    q.bind(1, options_hash);
+    while (q.step()) finished[q.text(0)] = q.text(1);
+  }
+
+  const std::size_t jobs = o.jobs > 0 ? static_cast<std::size_t>(o.jobs)
+                                      : std::max(1u, std::thread::hardware_concurrency());
+  std::fprintf(stderr, "batch: %zu trials%s%s, %zu jobs, into %s\n", unique.size(),
+               o.shard_count > 1 ? (" (shard " + o.shard + ")").c_str() : "",
+               folder ? " found by the folder rule" : "", jobs, o.out.c_str());
+  ResultWriter writer(*db, options, options_hash);
+  Progress progress(unique.size(), isatty(STDERR_FILENO) != 0);
+
+  // Workers compute; this thread writes, one transaction per trial, in completion order.
+  std::atomic<std::size_t> next{0};
+  std::mutex m;
+  std::condition_variable cv;
+  std::deque<TrialResult> ready;
+  auto work = [&] {
+    for (std::size_t i = next++; i < unique.size(); i = next++) {
+      TrialResult r;
+      r.index = i;
+      r.row = unique[i];
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        r.hash = content_hash(r.row);
+        const auto f = finished.find(r.row.trial);
+        if (f != finished.end() && f->second == r.hash) {
+          r.skipped = true;
+        } else {
+          run_pipeline(o, r);
+          r.ok = true;
+        }
+      } catch (const std::exception& e) {
+        r.ok = false;
+        r.error = e.what();
+        if (r.hash.empty()) r.hash = "-";
+      }
+      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      {
+        std::lock_guard<std::mutex> lock(m);
+        ready.push_back(std::move(r));
+      }
+      cv.notify_one();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 0; t < std::min(jobs, unique.size()); ++t) pool.emplace_back(work);
+  // Test hook (tests/cli/test_batch.py): GAITKIN_BATCH_STOP_AFTER=N stops the process
+  // (SIGSTOP) right after its N-th commit, so a test can kill it at a known point.
+  long stop_after = -1, commits = 0;
+  if (const char* e = std::getenv("GAITKIN_BATCH_STOP_AFTER")) stop_after = std::atol(e);
+  std::exception_ptr write_error;
+  for (std::size_t done = 0; done < unique.size(); ++done) {
+    std::unique_lock<std::mutex> lock(m);
+    cv.wait(lock, [&] { return !ready.empty(); });
+    TrialResult r = std::move(ready.front());
+    ready.pop_front();
+    lock.unlock();
+    if (!r.skipped && !write_error) {
+      try {
+        writer.write(r, static_cast<std::size_t>(o.points));
+        if (++commits == stop_after) ::raise(SIGSTOP);
+      } catch (...) {
+        write_error = std::current_exception();
+        next = unique.size();  // no new trials; the running ones finish
+      }
+    }
+    if (write_error) continue;
+    progress.done(r);
+  }
+  for (std::thread& t : pool) t.join();
+  if (write_error) std::rethrow_exception(write_error);
+  const std::size_t failed = progress.failed(), skipped = progress.skipped();
+  std::fprintf(
+      stderr, "batch: %zu trials in %.1f s: %zu processed, %zu skipped (unchanged), %zu failed%s\n",
+      unique.size(), progress.seconds(), unique.size() - skipped - failed, skipped, failed,
+      duplicates ? (", " + std::to_string(duplicates) + " duplicate rows").c_str() : "");
+  return failed ? 1 : 0;
+}
+
+// ---- merge -------------------------------------------------------------------------------------
+
+struct MergeOptions {
+  std::vector<std::string> shards;
+  std::string out;
+};
+
+// Copies each shard's trials (with their events, cycles and parameters) into --out: a trial
+// already there with the same content and options is left; otherwise the one processed last
+// wins. Each trial is its own transaction.
+int run_merge(const MergeOptions& o) {
+  std::error_code ec;
+  for (const std::string& s : o.shards)
+    if (s == o.out || (fs::exists(o.out, ec) && fs::equivalent(s, o.out, ec)))
+      throw UsageError("--out is one of the shards; gaitkin never overwrites its input");
+  auto db = open_results(o.out);
+  std::size_t copied = 0, kept = 0;
+  for (const std::string& shard : o.shards) {
+    {
+      SqliteDatabase probe(shard, false);
+      SqliteStatement v = probe.prepare("SELECT value FROM meta WHERE key = 'schema_version'");
+      if (!v.step() || v.text(0) != std::to_string(kSchemaVersion))
+        throw InvalidArgument("'" + shard + "' is not a gaitkin batch database of schema version " +
+                              std::to_string(kSchemaVersion));
+    }
+    SqliteStatement attach = db->prepare("ATTACH DATABASE ? AS shard");
+    attach.bind(1, shard).run();
+    {
+      SqliteStatement list = db->prepare(
+          "SELECT s.trial_id, s.path, s.content_hash, s.options_hash, s.processed_at, "
+          "m.trial_id, m.content_hash, m.options_hash, m.processed_at FROM shard.trials s LEFT "
+          "JOIN main.trials m ON m.path = s.path ORDER BY s.path");
+      struct Pending {
+        std::int64_t id;
+        std::string path;
+      };
+      std::vector<Pending> todo;
+      while (list.step()) {
+        const bool present = !list.is_null(5);
+        if (present && list.text(2) == list.text(6) && list.text(3) == list.text(7)) {
+          ++kept;
+          continue;
+        }
+        if (present && list.text(8) > list.text(4)) {
+          ++kept;
+          continue;
+        }
+        todo.push_back({list.integer(0), list.text(1)});
+      }
+      list.reset();
+      SqliteStatement del = db->prepare("DELETE FROM main.trials WHERE path = ?");
+      SqliteStatement ins = db->prepare(
+          "INSERT INTO main.trials (path, content_hash, options_hash, options, subject, static, "
+          "visit, condition, attributes, status, error, warnings, gaitkin_version, frames, rate, "
+          "first_frame, events_source, processed_at, seconds) SELECT path, content_hash, "
+          "options_hash, options, subject, static, visit, condition, attributes, status, error, "
+          "warnings, gaitkin_version, frames, rate, first_frame, events_source, processed_at, "
+          "seconds FROM shard.trials WHERE trial_id = ?");
+      SqliteStatement ev = db->prepare(
+          "INSERT INTO main.events SELECT ?, side, type, frame, source FROM shard.events WHERE "
+          "trial_id = ?");
+      SqliteStatement cy = db->prepare(
+          "INSERT INTO main.cycles SELECT ?, side, cycle, variable, percent, value FROM "
+          "shard.cycles WHERE trial_id = ?");
+      SqliteStatement st = db->prepare(
+          "INSERT INTO main.spatiotemporal SELECT ?, side, cycle, parameter, value FROM "
+          "shard.spatiotemporal WHERE trial_id = ?");
+      for (const Pending& p : todo) {
+        db->exec("BEGIN IMMEDIATE");
+        try {
+          del.bind(1, p.path).run();
+          ins.bind(1, p.id).run();
+          const std::int64_t id = db->last_insert_rowid();
+          for (SqliteStatement* s : {&ev, &cy, &st}) s->bind(1, id).bind(2, p.id).run();
+          db->exec("COMMIT");
+        } catch (...) {
+          db->exec("ROLLBACK");
+          throw;
+        }
+        ++copied;
+      }
+    }
+    db->exec("DETACH DATABASE shard");
+  }
+  std::fprintf(stderr, "batch merge: %zu shards into %s: %zu trials copied, %zu already there\n",
+               o.shards.size(), o.out.c_str(), copied, kept);
+  return 0;
+}
+
+}  // namespace
+
+Command add_batch(CLI::App& app) {
+  auto o = std::make_shared<BatchOptions>();
+  auto mo = std::make_shared<MergeOptions>();
+  CLI::App* sub = add_command(
+      app, "batch", "an archive's trials through one pipeline into a SQLite database",
+      "gaitkin batch MANIFEST.csv|FOLDER -o|--out results.sqlite [--jobs N] [--shard I/N]\n"
+      "                     [--body lower|full] [--kinetics] [--fill-gaps MAXFRAMES]\n"
+      "                     [--cutoff HZ [--order N]] [--points N] [--up AXIS]\n"
+      "       gaitkin batch merge SHARD.sqlite... -o|--out results.sqlite",
+      "Runs every trial of MANIFEST (a CSV: trial,subject,static,visit,condition and any\n"
+      "columns of your own, kept as the trial's attributes; paths relative to the manifest)\n"
+      "or of FOLDER (in each folder, the .c3d named *static* is the static trial and the .vsk\n"
+      "the subject; the other .c3d files are trials) through Plug-in-Gait, optionally the\n"
+      "kinetics, the gait events (stored, else detected from the markers), the cycles and the\n"
+      "spatiotemporal parameters, into one SQLite database (schema: docs/batch.md). A trial\n"
+      "already there with the same contents and options is skipped, so a killed batch resumes;\n"
+      "a trial that fails gets its error in the trials table and the batch goes on (exit code\n"
+      "1 when any failed). --shard I/N runs the I-th of N shards of the trials (by path), for\n"
+      "GNU parallel or a Slurm array; `gaitkin batch merge` combines the shards' databases.\n");
+  // Not ->required(): `gaitkin batch merge` has neither (checked in run_batch()).
+  sub->add_option("MANIFEST", o->input, "the manifest CSV, or a folder to scan")
+      ->type_name("MANIFEST.csv|FOLDER")
+      ->check(CLI::ExistingPath);
+  add_out(sub, o->out, "results.sqlite",
+          "the database (created, or added to: it keeps every earlier trial)", {}, false);
+  sub->add_option("--jobs", o->jobs, "trials computed at once (default: the core count)")
+      ->type_name("N")
+      ->check(whole_number(1, 256));
+  sub->add_option("--shard", o->shard, "process only the I-th of N shards (1 <= I <= N)")
+      ->type_name("I/N");
+  sub->add_option("--body", o->body, "lower (default) or full body Plug-in-Gait")
+      ->type_name("lower|full")
+      ->check(one_of({"lower", "full"}));
+  sub->add_flag("--kinetics", o->kinetics,
+                "the kinetics too, for trials with force plates (their cycles as well)");
+  add_fill_gaps(sub, o->fill_gaps, "Markers");
+  add_lowpass(sub, o->cutoff_hz, o->order, false, "Markers");
+  sub->add_option("--points", o->points, "points per cycle (default 101; 51 for the GPS)")
+      ->type_name("N")
+      ->check(whole_number(2, 1001));
+  add_up(sub, o->up);
+
+  CLI::App* merge = add_command(
+      *sub, "merge", "combine shard databases",
+      "gaitkin batch merge SHARD.sqlite... -o|--out results.sqlite",
+      "Copies the trials of each SHARD database into --out (created when missing). A trial\n"
+      "already there with the same contents and options is kept; of two that differ, the one\n"
+      "processed last wins.\n");
+  merge->add_option("SHARD", mo->shards, "the shards' databases")
+      ->required()
+      ->type_name("SHARD.sqlite...")
+      ->check(existing_file());
+  add_out(merge, mo->out, "results.sqlite", "the merged database", {}, false)->required();
+  return {sub, [o, mo, merge] { return merge->parsed() ? run_merge(*mo) : run_batch(*o); }};
+}
+
+}  // namespace gaitkin::cli
