@@ -188,6 +188,15 @@ endif()
 
 # ---- the gaitkin command ---------------------------------------------------
 if(GAITKIN_BUILD_CLI)
+  # gaitkin batch: a pytest file (the database is read with Python's sqlite3), GNU parallel.
+  if(Python3_EXECUTABLE)
+    add_test(NAME cli_batch
+      COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.py)
+    set_tests_properties(cli_batch PROPERTIES
+      ENVIRONMENT "GAITKIN_CLI=$<TARGET_FILE:gaitkin_cli>;GAITKIN_TEST_DATA_DIR=${GAITKIN_TEST_DATA_DIR};GAITKIN_DOCS=${PROJECT_SOURCE_DIR}/docs"
+      TIMEOUT 300)
+  endif()
   add_test(NAME cli_convert_info
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_convert_info.sh $<TARGET_FILE:gaitkin_cli>
             ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_convert_info)
