@@ -13,6 +13,7 @@ GAITKIN_PACKAGES=(
   libcli11-dev       # the gaitkin command's parser (CLI11)
   libsqlite3-dev     # gaitkin batch's database
   sqlite3 parallel   # its tests: the sqlite3 shell, GNU parallel running shards
+  slurm-wlm          # and a one-node Slurm cluster running its job array (scripts/slurm_local.sh)
   libbenchmark-dev   # benchmarks/
   clang-format       # the style check
   python3-dev pybind11-dev      # the Python package (python/)

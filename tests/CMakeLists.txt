@@ -194,7 +194,7 @@ if(GAITKIN_BUILD_CLI)
       COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.py)
     set_tests_properties(cli_batch PROPERTIES
-      ENVIRONMENT "GAITKIN_CLI=$<TARGET_FILE:gaitkin_cli>;GAITKIN_TEST_DATA_DIR=${GAITKIN_TEST_DATA_DIR};GAITKIN_DOCS=${PROJECT_SOURCE_DIR}/docs"
+      ENVIRONMENT "GAITKIN_CLI=$<TARGET_FILE:gaitkin_cli>;GAITKIN_TEST_DATA_DIR=${GAITKIN_TEST_DATA_DIR};GAITKIN_DOCS=${PROJECT_SOURCE_DIR}/docs;GAITKIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
       TIMEOUT 300)
   endif()
   add_test(NAME cli_convert_info

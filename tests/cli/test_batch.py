@@ -19,6 +19,7 @@ import pytest
 CLI = os.environ.get("GAITKIN_CLI", "")
 DATA = pathlib.Path(os.environ.get("GAITKIN_TEST_DATA_DIR", "tests/data"))
 DOCS = pathlib.Path(os.environ.get("GAITKIN_DOCS", "docs"))
+SOURCE = pathlib.Path(os.environ.get("GAITKIN_SOURCE_DIR", "."))
 VICON = DATA / "vicon-pig"
 
 pytestmark = pytest.mark.skipif(not CLI, reason="GAITKIN_CLI unset (run by ctest)")
@@ -262,3 +263,22 @@ def test_refusals(run, tmp_path):
     assert r.returncode == 1 and "'trial' column" in r.stderr
     r = gaitkin("batch", d / "manifest.csv", "-o", d / "truncated.c3d", check=False)
     assert r.returncode != 0 and (d / "truncated.c3d").stat().st_size == 100000
+
+
+@pytest.mark.skipif(not shutil.which("slurmctld") or os.geteuid() != 0,
+                    reason="needs root and Debian's slurm-wlm (scripts/deps.sh installs it)")
+def test_the_slurm_job_array_on_a_one_node_cluster(tmp_path):
+    trials = copies(tmp_path / "trials", 4)
+    write_manifest(tmp_path / "m.csv",
+                   [[t, VICON / "Test.vsk", "", "V1", "c", i] for i, t in enumerate(trials)])
+    gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "one.sqlite")
+    env = dict(os.environ, GAITKIN=CLI)
+    r = subprocess.run(["bash", str(SOURCE / "scripts" / "slurm_local.sh"), str(tmp_path / "slurm"),
+                        "2", "120", str(SOURCE / "examples" / "batch" / "slurm_batch.sh"),
+                        str(tmp_path / "m.csv"), str(tmp_path / "shards")],
+                       capture_output=True, text=True, env=env, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    shards = sorted((tmp_path / "shards").glob("shard_*.sqlite"))
+    assert [s.name for s in shards] == ["shard_1.sqlite", "shard_2.sqlite"]
+    gaitkin("batch", "merge", *shards, "-o", tmp_path / "merged.sqlite")
+    assert content(tmp_path / "merged.sqlite") == content(tmp_path / "one.sqlite")
