@@ -43,6 +43,11 @@ class SqliteStatement {
     return check(
         sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT));
   }
+  /// Binds text that stays valid until the statement runs (no copy: a string literal, or a
+  /// string that outlives the step).
+  SqliteStatement& bind_static(int i, const std::string& v) {
+    return check(sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_STATIC));
+  }
   SqliteStatement& bind(int i, const char* v) { return bind(i, std::string(v)); }
   SqliteStatement& bind_null(int i) { return check(sqlite3_bind_null(stmt_, i)); }
 
@@ -87,9 +92,11 @@ class SqliteStatement {
 
 class SqliteDatabase {
  public:
-  /// Opens (creating when `create`) the database file `path`.
+  /// Opens (creating when `create`) the database file `path`. The connection is for one thread
+  /// (SQLITE_OPEN_NOMUTEX: no lock around every call).
   SqliteDatabase(const std::string& path, bool create) : path_(path) {
-    const int flags = SQLITE_OPEN_READWRITE | (create ? SQLITE_OPEN_CREATE : 0);
+    const int flags =
+        SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | (create ? SQLITE_OPEN_CREATE : 0);
     if (sqlite3_open_v2(path.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
       const std::string why = db_ ? sqlite3_errmsg(db_) : "cannot allocate";
       sqlite3_close(db_);

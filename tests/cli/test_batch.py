@@ -185,9 +185,11 @@ def test_a_killed_batch_resumes_to_the_same_database(tmp_path):
         f.write(b"\0\0\0\0")
     r = gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "killed.sqlite")
     assert "1 processed, 5 skipped" in r.stderr
-    # Other options redo every trial.
+    # Other options redo every trial, replacing its rows (none left over from the first run).
     r = gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "killed.sqlite", "--points", "51")
     assert "6 processed" in r.stderr
+    gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "fresh51.sqlite", "--points", "51")
+    assert content(tmp_path / "killed.sqlite") == content(tmp_path / "fresh51.sqlite")
 
 
 def test_shards_merged_equal_one_run_and_gnu_parallel_runs_them(tmp_path):
