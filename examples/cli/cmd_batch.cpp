@@ -675,32 +675,38 @@ int run_batch(BatchOptions o) {
   ResultWriter writer(*db, options, options_hash, static_cast<std::size_t>(o.points));
   Progress progress(unique.size(), isatty(STDERR_FILENO) != 0);
 
-  // Workers compute; this thread writes, one transaction per trial, in completion order.
+  // `jobs` threads compute, this one among them: it writes every result, one transaction per
+  // trial in completion order, and computes a trial itself whenever no result is waiting, so
+  // that on a machine whose cores are all computing the writer is never starved of a core.
   std::atomic<std::size_t> next{0};
   std::mutex m;
   std::condition_variable cv;
   std::deque<TrialResult> ready;
+  const auto compute = [&](std::size_t i) {
+    TrialResult r;
+    r.index = i;
+    r.row = unique[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      r.hash = content_hash(r.row);
+      const auto f = finished.find(r.row.trial);
+      if (f != finished.end() && f->second == r.hash) {
+        r.skipped = true;
+      } else {
+        run_pipeline(o, r);
+        r.ok = true;
+      }
+    } catch (const std::exception& e) {
+      r.ok = false;
+      r.error = e.what();
+      if (r.hash.empty()) r.hash = "-";
+    }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  };
   auto work = [&] {
     for (std::size_t i = next++; i < unique.size(); i = next++) {
-      TrialResult r;
-      r.index = i;
-      r.row = unique[i];
-      const auto t0 = std::chrono::steady_clock::now();
-      try {
-        r.hash = content_hash(r.row);
-        const auto f = finished.find(r.row.trial);
-        if (f != finished.end() && f->second == r.hash) {
-          r.skipped = true;
-        } else {
-          run_pipeline(o, r);
-          r.ok = true;
-        }
-      } catch (const std::exception& e) {
-        r.ok = false;
-        r.error = e.what();
-        if (r.hash.empty()) r.hash = "-";
-      }
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      TrialResult r = compute(i);
       {
         std::lock_guard<std::mutex> lock(m);
         ready.push_back(std::move(r));
@@ -709,18 +715,33 @@ int run_batch(BatchOptions o) {
     }
   };
   std::vector<std::thread> pool;
-  for (std::size_t t = 0; t < std::min(jobs, unique.size()); ++t) pool.emplace_back(work);
+  for (std::size_t t = 1; t < std::min(jobs, unique.size()); ++t) pool.emplace_back(work);
   // Test hook (tests/cli/test_batch.py): GAITKIN_BATCH_STOP_AFTER=N stops the process
   // (SIGSTOP) right after its N-th commit, so a test can kill it at a known point.
   long stop_after = -1, commits = 0;
   if (const char* e = std::getenv("GAITKIN_BATCH_STOP_AFTER")) stop_after = std::atol(e);
   std::exception_ptr write_error;
   for (std::size_t done = 0; done < unique.size(); ++done) {
-    std::unique_lock<std::mutex> lock(m);
-    cv.wait(lock, [&] { return !ready.empty(); });
-    TrialResult r = std::move(ready.front());
-    ready.pop_front();
-    lock.unlock();
+    std::optional<TrialResult> got;
+    {
+      std::unique_lock<std::mutex> lock(m);
+      if (ready.empty()) {
+        lock.unlock();
+        const std::size_t i = write_error ? unique.size() : next++;
+        if (i < unique.size()) {
+          got = compute(i);
+        } else {
+          lock.lock();
+          cv.wait(lock, [&] { return !ready.empty(); });
+        }
+      }
+      if (!got) {
+        if (!lock.owns_lock()) lock.lock();
+        got = std::move(ready.front());
+        ready.pop_front();
+      }
+    }
+    const TrialResult& r = *got;
     if (!r.skipped && !write_error) {
       try {
         writer.write(r, static_cast<std::size_t>(o.points));
