@@ -25,7 +25,12 @@ function(gaitkin_add_test name)
     separate_arguments(_flags UNIX_COMMAND "${GAITKIN_TEST_CXX_FLAGS}")
     target_compile_options(${name} PRIVATE ${_flags})
   endif()
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+  # --warn NoTests: a ctest entry whose name matches no test case fails instead of passing
+  # having run nothing. (CMake splits a discovered name at ';' and an unbalanced '[' merges the
+  # names after it: six test cases were silently never run until session 7; tests/
+  # check_test_names.sh keeps such characters out of TEST_CASE names.)
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" EXTRA_ARGS --warn NoTests
+                       PROPERTIES TIMEOUT 300)
 endfunction()
 
 # gaitkin_add_test_group(NAME FILES file... [LIBS lib...]): one Catch2 program compiled from
@@ -65,7 +70,7 @@ gaitkin_add_test_group(test_foundation
   LIBS nlohmann_json::nlohmann_json)
 gaitkin_add_test_group(test_files
   FILES test_io_subject_file.cpp test_io_c3d.cpp test_io_text.cpp test_subject.cpp test_svg.cpp
-        test_camera.cpp test_events.cpp test_cycles.cpp
+        test_camera.cpp test_events.cpp test_cycles.cpp test_norms.cpp
   LIBS gaitkin::io)
 gaitkin_add_test_group(test_plugin_gait_all
   FILES test_plugin_gait.cpp test_upper_body.cpp test_force_plates.cpp test_kinetics.cpp
@@ -160,6 +165,10 @@ add_test(NAME compile_fail_integer_scalar
           "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${EIGEN3_INCLUDE_DIR}" -DCASES=6
           -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/run.cmake)
 
+# ---- test names ctest can run (see gaitkin_add_test) --------------------------
+add_test(NAME test_names COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh
+                                 ${CMAKE_CURRENT_SOURCE_DIR})
+
 # ---- the include rules of docs/architecture.md ------------------------------
 add_test(NAME include_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.sh ${PROJECT_SOURCE_DIR})
 # ... and the check itself fails on deliberately wrong includes (a test of the test).
@@ -188,14 +197,17 @@ endif()
 
 # ---- the gaitkin command ---------------------------------------------------
 if(GAITKIN_BUILD_CLI)
-  # gaitkin batch: a pytest file (the database is read with Python's sqlite3), GNU parallel.
+  # gaitkin batch and gaitkin norms: pytest files (the database is read with Python's sqlite3,
+  # the norms checked with numpy); GNU parallel and Slurm for the batch.
   if(Python3_EXECUTABLE)
-    add_test(NAME cli_batch
-      COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-              ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch.py)
-    set_tests_properties(cli_batch PROPERTIES
-      ENVIRONMENT "GAITKIN_CLI=$<TARGET_FILE:gaitkin_cli>;GAITKIN_TEST_DATA_DIR=${GAITKIN_TEST_DATA_DIR};GAITKIN_DOCS=${PROJECT_SOURCE_DIR}/docs;GAITKIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
-      TIMEOUT 300)
+    foreach(_t batch norms)
+      add_test(NAME cli_${_t}
+        COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${_t}.py)
+      set_tests_properties(cli_${_t} PROPERTIES
+        ENVIRONMENT "GAITKIN_CLI=$<TARGET_FILE:gaitkin_cli>;GAITKIN_TEST_DATA_DIR=${GAITKIN_TEST_DATA_DIR};GAITKIN_DOCS=${PROJECT_SOURCE_DIR}/docs;GAITKIN_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+        TIMEOUT 300)
+    endforeach()
   endif()
   add_test(NAME cli_convert_info
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_convert_info.sh $<TARGET_FILE:gaitkin_cli>

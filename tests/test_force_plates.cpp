@@ -241,7 +241,7 @@ TEST_CASE("the centre of pressure falls under the loading foot on another vendor
   CHECK(loaded > 50);
 }
 
-TEST_CASE("ZERO counts frames from the first stored frame; empty ranges remove nothing",
+TEST_CASE("ZERO counts frames from the first stored frame, and empty ranges remove nothing",
           "[force_plates]") {
   // A z-down plate: x = c1 - c2 = +X, c1 - c4 = -Y, so z = -Z.
   const std::vector<double> corners = {100, -100, 0, -100, -100, 0, -100, 100, 0, 100, 100, 0};

@@ -491,7 +491,8 @@ TEST_CASE("the analytic solver and the straightforward Ceres path reach the same
 
 // ---- missing markers ------------------------------------------------------------
 
-TEST_CASE("NaN markers drop their residuals; the rest still recover the truth", "[gom][missing]") {
+TEST_CASE("NaN markers drop their residuals and the rest still recover the truth",
+          "[gom][missing]") {
   const gom::Model model = gom::hinge_knee_model();
   const std::size_t frames = 60;
   const std::vector<double> q = generated_coordinates(model, frames, 5);
@@ -584,7 +585,7 @@ TEST_CASE("batch results are bit-identical for 1 and 2 threads", "[gom][threads]
   }
 }
 
-TEST_CASE("progress counts every frame once; a progress that throws stops the solve",
+TEST_CASE("progress counts every frame once, and a progress that throws stops the solve",
           "[gom][threads]") {
   const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
   const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), kFrames);

@@ -1371,7 +1371,7 @@ TEST_CASE("quirk files: an analog rate that is no whole multiple of the point ra
   check_round_trips(t);
 }
 
-TEST_CASE("quirk files: a marker at exactly (0, 0, 0) is a gap, counted; a model output is not",
+TEST_CASE("quirk files: a marker at exactly (0, 0, 0) is a gap, counted, and a model output is not",
           "[c3d][quirks]") {
   const Trial t = read_c3d(data_path("c3d-quirks/zero_samples.c3d"));
   REQUIRE(t.kinds[1] == PointKind::Angle);

@@ -63,7 +63,7 @@ TEST_CASE("not-a-knot reproduces cubics, natural reproduces lines", "[spline]") 
   CHECK(two(1.5) == Approx(4.0).margin(1e-15));
 }
 
-TEST_CASE("bad spline input is an error; gaps are not bridged", "[spline]") {
+TEST_CASE("bad spline input is an error, and gaps are not bridged", "[spline]") {
   CHECK_THROWS_AS(gaitkin::CubicSpline({0.0}, {1.0}), gaitkin::InvalidArgument);
   CHECK_THROWS_AS(gaitkin::CubicSpline({0, 1, 1}, {1, 2, 3}), gaitkin::InvalidArgument);
   CHECK_THROWS_AS(gaitkin::CubicSpline({0, 2, 1}, {1, 2, 3}), gaitkin::InvalidArgument);

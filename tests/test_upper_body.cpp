@@ -599,7 +599,8 @@ TEST_CASE("the upper body's per-frame path makes no heap allocation", "[upper_bo
   CHECK(std::isfinite(sum));
 }
 
-TEST_CASE("the helical vector: the angle over [0, 360) by Shepperd's sign rule", "[upper_body]") {
+TEST_CASE("the helical vector: the angle from 0 to 360 deg by Shepperd's sign rule",
+          "[upper_body]") {
   // Rotations about a known axis by known angles: the vector is axis x angle while the
   // quaternion's w = cos(theta/2) is the largest component, and the other branch (axis x
   // (angle - 360)) once the axis component is larger and kept positive.

@@ -8,6 +8,7 @@ add_executable(gaitkin_cli
   main.cpp
   cli.cpp
   common.cpp
+  manifest.cpp
   cmd_agree.cpp
   cmd_angles.cpp
   cmd_batch.cpp
@@ -17,6 +18,7 @@ add_executable(gaitkin_cli
   cmd_filter.cpp
   cmd_info.cpp
   cmd_kinect.cpp
+  cmd_norms.cpp
   cmd_plates.cpp
 )
 # The subcommands include the same headers: compiled in unity batches the command builds in

@@ -134,72 +134,6 @@ std::unique_ptr<SqliteDatabase> open_results(const std::string& path) {
 
 // ---- the manifest ----------------------------------------------------------------------------
 
-struct TrialRow {
-  std::string trial, subject, static_path, visit, condition;
-  std::vector<std::pair<std::string, std::string>> attributes;  // the extra columns, in order
-  std::string source;                                           // "manifest.csv line 3"
-};
-
-// `p` against `base` when relative, made absolute and lexically normal: a trial's key in the
-// database is the same whatever the folder the batch runs from.
-std::string resolve(const std::string& p, const fs::path& base) {
-  if (p.empty()) return p;
-  const fs::path path(p);
-  return fs::absolute(path.is_absolute() ? path : base / path).lexically_normal().string();
-}
-
-std::vector<TrialRow> read_manifest(const std::string& path) {
-  const std::string text = io::detail::read_file_text(path);
-  const std::vector<io::detail::Line> lines = io::detail::split_lines(text);
-  std::vector<TrialRow> rows;
-  std::vector<std::string> header;
-  const fs::path base = fs::path(path).parent_path();
-  for (const io::detail::Line& line : lines) {
-    if (io::detail::is_blank(line.text, ',') || line.text[0] == '#') continue;
-    std::vector<std::string> cells = io::detail::split_cells(line, ',', true, path);
-    for (std::string& c : cells) c = std::string(io::detail::trim(c));
-    if (header.empty()) {
-      header = cells;
-      if (std::find(header.begin(), header.end(), "trial") == header.end())
-        throw FormatError(path, line.number,
-                          "expected a header with a 'trial' column (trial,subject,static,visit,"
-                          "condition, then any columns of your own)",
-                          "line");
-      std::set<std::string> seen;
-      for (const std::string& h : header)
-        if (h.empty() || !seen.insert(h).second)
-          throw FormatError(path, line.number, "empty or repeated column name '" + h + "'", "line");
-      continue;
-    }
-    if (cells.size() > header.size())
-      throw FormatError(path, line.number,
-                        "expected at most " + std::to_string(header.size()) + " cells, got " +
-                            std::to_string(cells.size()),
-                        "line");
-    cells.resize(header.size());
-    TrialRow r;
-    r.source = path + " line " + std::to_string(line.number);
-    for (std::size_t c = 0; c < header.size(); ++c) {
-      const std::string& h = header[c];
-      if (h == "trial")
-        r.trial = resolve(cells[c], base);
-      else if (h == "subject")
-        r.subject = resolve(cells[c], base);
-      else if (h == "static")
-        r.static_path = resolve(cells[c], base);
-      else if (h == "visit")
-        r.visit = cells[c];
-      else if (h == "condition")
-        r.condition = cells[c];
-      else
-        r.attributes.emplace_back(h, cells[c]);
-    }
-    if (r.trial.empty()) throw FormatError(path, line.number, "the 'trial' cell is empty", "line");
-    rows.push_back(std::move(r));
-  }
-  return rows;
-}
-
 bool is_c3d(const fs::path& p) {
   return gaitkin::detail::ascii_lower(p.extension().string()) == ".c3d";
 }
@@ -208,12 +142,12 @@ bool is_c3d(const fs::path& p) {
 // whose name contains "static" (any case) is the static trial and the one .vsk the subject;
 // every other .c3d is a trial, its visit the folder's path under `root`. A folder with two
 // static trials or two .vsk files is an error naming it.
-std::vector<TrialRow> scan_folder(const std::string& root) {
+std::vector<ManifestRow> scan_folder(const std::string& root) {
   std::map<fs::path, std::vector<fs::path>> by_folder;
   for (const fs::directory_entry& e :
        fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied))
     if (e.is_regular_file()) by_folder[e.path().parent_path()].push_back(e.path());
-  std::vector<TrialRow> rows;
+  std::vector<ManifestRow> rows;
   for (auto& [folder, files] : by_folder) {
     std::sort(files.begin(), files.end());
     std::vector<fs::path> statics, vsks, trials;
@@ -232,10 +166,10 @@ std::vector<TrialRow> scan_folder(const std::string& root) {
                             "manifest instead)");
     const std::string visit = fs::relative(folder, root).lexically_normal().string();
     for (const fs::path& t : trials) {
-      TrialRow r;
-      r.trial = resolve(t.string(), {});
-      r.subject = vsks.empty() ? std::string() : resolve(vsks[0].string(), {});
-      r.static_path = statics.empty() ? std::string() : resolve(statics[0].string(), {});
+      ManifestRow r;
+      r.trial = resolve_path(t.string(), {});
+      r.subject = vsks.empty() ? std::string() : resolve_path(vsks[0].string(), {});
+      r.static_path = statics.empty() ? std::string() : resolve_path(statics[0].string(), {});
       r.visit = visit == "." ? std::string() : visit;
       r.source = "folder " + folder.string();
       rows.push_back(std::move(r));
@@ -275,7 +209,7 @@ struct Fnv1a {
 };
 
 // The hash of the trial's, the subject file's and the static trial's contents.
-std::string content_hash(const TrialRow& r) {
+std::string content_hash(const ManifestRow& r) {
   Fnv1a f;
   for (const std::string* p : {&r.trial, &r.subject, &r.static_path}) {
     if (p->empty()) {
@@ -319,7 +253,7 @@ std::string options_json(const BatchOptions& o) {
 
 struct TrialResult {
   std::size_t index = 0;  // in the run's trial list
-  TrialRow row;
+  ManifestRow row;
   std::string hash;
   bool skipped = false, ok = false;
   std::string error;
@@ -386,12 +320,9 @@ void run_pipeline(const BatchOptions& o, TrialResult& r) {
   // Events as `gaitkin cycles` takes them: stored, else detected from the markers.
   EventDetectionOptions detection;
   detection.up = stated_up(o.up);
-  r.events = gait_events_from_trial(trial);
-  r.events_source = "stored";
-  if (r.events.empty()) {
-    r.events = detect_gait_events(trial, detection).events;
-    r.events_source = "detected";
-  }
+  TrialEvents ev = trial_gait_events(trial, detection);
+  r.events = std::move(ev.events);
+  r.events_source = ev.detected ? "detected" : "stored";
   const std::vector<std::size_t> cols = cycle_columns(pig.table);
   for (std::size_t c : cols) r.variables.push_back(pig.table.names[c]);
   r.cycles =
@@ -410,7 +341,7 @@ std::string utc_now() {
   return buf;
 }
 
-std::string attributes_json(const TrialRow& r) {
+std::string attributes_json(const ManifestRow& r) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& [k, v] : r.attributes) j[k] = v;
   return j.dump();
@@ -634,12 +565,12 @@ int run_batch(BatchOptions o) {
   }
   std::error_code ec;
   const bool folder = fs::is_directory(o.input, ec);
-  std::vector<TrialRow> rows = folder ? scan_folder(o.input) : read_manifest(o.input);
+  std::vector<ManifestRow> rows = folder ? scan_folder(o.input) : read_manifest(o.input);
   // Duplicates (the same trial twice) run once.
-  std::vector<TrialRow> unique;
+  std::vector<ManifestRow> unique;
   std::map<std::string, std::string> first_source;
   std::size_t duplicates = 0;
-  for (TrialRow& r : rows) {
+  for (ManifestRow& r : rows) {
     auto [it, fresh] = first_source.emplace(r.trial, r.source);
     if (!fresh) {
       std::fprintf(stderr, "batch: %s repeats %s (%s): run once\n", r.source.c_str(),
@@ -649,7 +580,7 @@ int run_batch(BatchOptions o) {
     }
     if (shard_of(r.trial, o.shard_count) == o.shard_index) unique.push_back(std::move(r));
   }
-  for (const TrialRow& r : unique)
+  for (const ManifestRow& r : unique)
     if (r.trial == o.out || (fs::exists(o.out, ec) && fs::equivalent(r.trial, o.out, ec)))
       throw UsageError("--out is one of the trials; gaitkin never overwrites its input");
 

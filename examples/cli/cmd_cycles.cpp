@@ -6,15 +6,18 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
 #include "cli.hpp"
 #include "commands.hpp"
 #include "gaitkin/io/csv.hpp"
+#include "gaitkin/io/norms.hpp"
 #include "gaitkin/io/svg.hpp"
 #include "gaitkin/io/trial_io.hpp"
 #include "gaitkin/signal/cycles.hpp"
+#include "gaitkin/stats/scores.hpp"
 
 namespace gaitkin::cli {
 namespace {
@@ -41,11 +44,57 @@ std::string panel_title(const std::string& base) {
 }
 
 struct CyclesOptions {
-  std::string angles, trial, out, plot, summary, up;
+  std::string angles, trial, out, plot, summary, up, norms;
   long points = 101;
 };
 
+nlohmann::ordered_json maybe_number(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+// --norms: the GVS, the GPS per side and overall (stats/scores.hpp) of the subject's mean
+// curves at the norms' points, reported on stderr too.
+nlohmann::ordered_json scores_json(const std::string& norms_path, const Table& table, int first,
+                                   const std::vector<GaitEvent>& events) {
+  const Norms norms = io::read_norms_json(norms_path);
+  std::vector<std::size_t> cols;
+  std::vector<std::string> names;
+  for (const char* side : {"L", "R"})
+    for (const char* v : kGpsVariables)
+      if (auto c = table.find(std::string(side) + v)) {
+        cols.push_back(*c);
+        names.push_back(std::string(side) + v);
+      }
+  const std::array<SideCycles, 2> cyc = cut_cycles(table, cols, first, events, norms.points);
+  std::map<std::string, std::vector<double>> means;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::size_t side = names[k][0] == 'L' ? 0 : 1;
+    if (!cyc[side].curves.empty()) means[names[k]] = cyc[side].stats[k].mean;
+  }
+  const GaitProfile p = gait_profile(means, norms);
+  nlohmann::ordered_json j;
+  j["norms"] = norms_path;
+  j["points"] = norms.points;
+  j["method"] = "Baker et al. 2009: GVS = RMS(subject mean - norm mean) over the points";
+  nlohmann::ordered_json gvs, gps;
+  for (int s = 0; s < 2; ++s) {
+    nlohmann::ordered_json side;
+    for (std::size_t v = 0; v < kGpsVariableCount; ++v)
+      side[kGpsVariables[v]] = maybe_number(p.gvs[static_cast<std::size_t>(s)][v]);
+    gvs[s == 0 ? "left" : "right"] = side;
+    gps[s == 0 ? "left" : "right"] = maybe_number(p.gps_side[static_cast<std::size_t>(s)]);
+  }
+  gps["overall"] = maybe_number(p.gps);
+  j["gvs"] = gvs;
+  j["gps"] = gps;
+  std::fprintf(stderr, "cycles: GPS %.2f deg (left %.2f, right %.2f) against %s\n", p.gps,
+               p.gps_side[0], p.gps_side[1], norms_path.c_str());
+  return j;
+}
+
 int run_cycles(const CyclesOptions& a) {
+  if (!a.norms.empty() && a.summary.empty())
+    throw UsageError("--norms goes with --summary (the scores are written there)");
   const auto points = static_cast<std::size_t>(a.points);
   const std::string& angles_path = a.angles;
   const std::string& trial_path = a.trial;
@@ -85,15 +134,12 @@ int run_cycles(const CyclesOptions& a) {
       columns.push_back(c);
 
   // Events: stored, else detected.
-  std::vector<GaitEvent> events = gait_events_from_trial(trial);
-  const bool detected = events.empty();
   EventDetectionOptions detection;
   detection.up = stated_up(a.up);
-  if (detected) {
-    const EventDetection d = detect_gait_events(trial, detection);
-    report_vertical(d.info.vertical);
-    events = d.events;
-  }
+  const TrialEvents ev = trial_gait_events(trial, detection);
+  if (ev.vertical) report_vertical(*ev.vertical);
+  const std::vector<GaitEvent>& events = ev.events;
+  const bool detected = ev.detected;
   const std::array<SideCycles, 2> curves = cut_cycles(table, columns, first, events, points);
   const std::array<std::vector<GaitCycle>, 2> cycles = {curves[0].cycles, curves[1].cycles};
   const std::vector<double> percent = linspace(0, 100, points);
@@ -211,6 +257,7 @@ int run_cycles(const CyclesOptions& a) {
       sj["mean"] = m;
       j[s == 0 ? "left" : "right"] = sj;
     }
+    if (!a.norms.empty()) j["scores"] = scores_json(a.norms, table, first, events);
     const std::string text = j.dump(2) + "\n";
     io::detail::write_output(a.summary, [&](std::ostream& os) { os << text; });
   }
@@ -256,6 +303,10 @@ Command add_cycles(CLI::App& app) {
                   "the spatiotemporal parameters per side and cycle and their means, as JSON")
       ->type_name("summary.json")
       ->check(output_path({}, true));
+  sub->add_option("--norms", o->norms,
+                  "normative data (gaitkin norms): the GVS and GPS (Baker 2009) in --summary")
+      ->type_name("norms.json")
+      ->check(existing_file());
   add_up(sub, o->up);
   return {sub, [o] { return run_cycles(*o); }};
 }

@@ -2,12 +2,16 @@
 // the executable and the gom module (cmd_angles_gom.cpp) share (common.cpp).
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "angles_options.hpp"
 #include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/pig.hpp"
+#include "gaitkin/signal/events.hpp"
 #include "gaitkin/subject.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
@@ -31,6 +35,7 @@ Command add_events(CLI::App& app);
 Command add_filter(CLI::App& app);
 Command add_info(CLI::App& app);
 Command add_kinect(CLI::App& app);
+Command add_norms(CLI::App& app);
 Command add_plates(CLI::App& app);
 
 /// `v` with `decimals` decimals, trailing zeros dropped ("377", "29.5"); in cmd_events.cpp.
@@ -48,6 +53,30 @@ struct MarkerSteps {
   bool all_points = false;
 };
 void process_markers(Trial& trial, const MarkerSteps& steps, const char* who);
+
+/// A trial's gait events as `cycles`, `batch` and `norms build` take them: the stored ones,
+/// else those detected from the markers (with the vertical the detection decided).
+struct TrialEvents {
+  std::vector<GaitEvent> events;
+  bool detected = false;
+  std::optional<LabVertical> vertical;  ///< when detected
+};
+TrialEvents trial_gait_events(const Trial& trial, const EventDetectionOptions& detection);
+
+/// A row of a trial manifest (manifest.cpp): a CSV with a header naming `trial` and optionally
+/// `subject`, `static`, `visit`, `condition`; other columns are the trial's attributes. Paths
+/// are resolved against the manifest's folder and made absolute.
+struct ManifestRow {
+  std::string trial, subject, static_path, visit, condition;
+  std::vector<std::pair<std::string, std::string>> attributes;  // the extra columns, in order
+  std::string source;                                           // "manifest.csv line 3"
+};
+
+/// `p` against `base` when relative, made absolute and lexically normal.
+std::string resolve_path(const std::string& p, const std::filesystem::path& base);
+/// The rows of a manifest; FormatError for a malformed one (no `trial` column, a repeated or
+/// empty column name, a row with more cells than the header, an empty trial cell).
+std::vector<ManifestRow> read_manifest(const std::string& path);
 
 /// `gaitkin angles TRIAL --method gom|segment`: loads the gom module and runs it on the
 /// (pre-processed) trial (gom_module.cpp).

@@ -53,10 +53,10 @@ int main(int argc, char** argv) {
   // than the rest of a short subcommand's start-up (docs/performance.md).
   using Add = Command (*)(CLI::App&);
   static const std::pair<const char*, Add> kCommands[] = {
-      {"agree", add_agree},     {"angles", add_angles},  {"batch", add_batch},
-      {"convert", add_convert}, {"cycles", add_cycles},  {"events", add_events},
-      {"filter", add_filter},   {"info", add_info},      {"kinect", add_kinect},
-      {"plates", add_plates},   {"version", add_version}};
+      {"agree", add_agree},     {"angles", add_angles}, {"batch", add_batch},
+      {"convert", add_convert}, {"cycles", add_cycles}, {"events", add_events},
+      {"filter", add_filter},   {"info", add_info},     {"kinect", add_kinect},
+      {"norms", add_norms},     {"plates", add_plates}, {"version", add_version}};
   const std::string first = argc > 1 ? argv[1] : "";
   bool named = false;
   for (const auto& [name, add] : kCommands) named = named || first == name;

@@ -12,6 +12,7 @@
 #include "gaitkin/io/kinect_recording.hpp"
 #include "gaitkin/io/model_json.hpp"
 #include "gaitkin/io/mot.hpp"
+#include "gaitkin/io/norms.hpp"
 #include "gaitkin/io/pgm.hpp"
 #include "gaitkin/io/subject_file.hpp"
 #include "gaitkin/io/subject_json.hpp"
