@@ -34,6 +34,7 @@
 #include "gaitkin/io/detail/file.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/io/force_plates.hpp"
+#include "gaitkin/io/norms.hpp"
 #include "gaitkin/io/trial_io.hpp"
 #include "gaitkin/pig.hpp"
 #include "gaitkin/signal/cycles.hpp"
@@ -99,6 +100,14 @@ CREATE TABLE IF NOT EXISTS spatiotemporal (
   value REAL
 );
 CREATE INDEX IF NOT EXISTS spatiotemporal_trial ON spatiotemporal (trial_id);
+CREATE TABLE IF NOT EXISTS scores (
+  trial_id INTEGER NOT NULL REFERENCES trials (trial_id) ON DELETE CASCADE,
+  side TEXT NOT NULL,
+  score TEXT NOT NULL CHECK (score IN ('GVS', 'GPS')),
+  variable TEXT,
+  value REAL
+);
+CREATE INDEX IF NOT EXISTS scores_trial ON scores (trial_id);
 )SQL";
 
 // ---- the database ------------------------------------------------------------------------------
@@ -226,7 +235,9 @@ std::string content_hash(const ManifestRow& r) {
 // ---- the pipeline ------------------------------------------------------------------------------
 
 struct BatchOptions {
-  std::string input, out, shard, up, body = "lower";
+  std::string input, out, shard, up, body = "lower", norms;
+  std::shared_ptr<const Norms> norms_data;  // --norms, read once
+  std::string norms_hash;                   // of the norms file's content
   int jobs = 0;
   bool kinetics = false;
   long fill_gaps = 0;
@@ -247,6 +258,8 @@ std::string options_json(const BatchOptions& o) {
   j["points"] = o.points;
   j["up"] = o.up;
   j["events"] = "stored, else detected from the markers";
+  j["norms"] = o.norms.empty() ? nlohmann::ordered_json(nullptr)
+                               : nlohmann::ordered_json(o.norms + " " + o.norms_hash);
   j["gaitkin"] = version_string();
   return j.dump();
 }
@@ -266,6 +279,7 @@ struct TrialResult {
   std::vector<std::string> variables;
   std::array<SideCycles, 2> cycles;
   Spatiotemporal spatiotemporal;
+  std::optional<GaitProfile> scores;  // with --norms
   double seconds = 0;
 };
 
@@ -328,6 +342,8 @@ void run_pipeline(const BatchOptions& o, TrialResult& r) {
   r.cycles =
       cut_cycles(pig.table, cols, trial.first_frame, r.events, static_cast<std::size_t>(o.points));
   r.spatiotemporal = spatiotemporal(trial, r.events, detection);
+  if (o.norms_data)
+    r.scores = trial_gait_profile(pig.table, trial.first_frame, r.events, *o.norms_data);
 }
 
 // ---- writing a trial ---------------------------------------------------------------------------
@@ -368,7 +384,7 @@ class TrialDeleter {
   TrialDeleter(SqliteDatabase& db, const std::string& schema) {
     const std::string in =
         " WHERE trial_id IN (SELECT trial_id FROM " + schema + ".trials WHERE path = ?)";
-    for (const char* t : {"events", "cycles", "spatiotemporal"})
+    for (const char* t : {"events", "cycles", "spatiotemporal", "scores"})
       children_.push_back(db.prepare("DELETE FROM " + schema + "." + t + in));
     trial_ = db.prepare("DELETE FROM " + schema + ".trials WHERE path = ?");
   }
@@ -399,7 +415,9 @@ class ResultWriter {
             "INSERT INTO events (trial_id, side, type, frame, source) VALUES (?, ?, ?, ?, ?)")),
         cycle_(db.prepare(curve_insert(points))),
         st_(db.prepare("INSERT INTO spatiotemporal (trial_id, side, cycle, parameter, value) "
-                       "VALUES (?, ?, ?, ?, ?)")) {}
+                       "VALUES (?, ?, ?, ?, ?)")),
+        score_(db.prepare("INSERT INTO scores (trial_id, side, score, variable, value) VALUES "
+                          "(?, ?, ?, ?, ?)")) {}
 
   // One transaction: the trial's old rows (cascading to its events, cycles, parameters) out,
   // the new ones in.
@@ -468,6 +486,26 @@ class ResultWriter {
         }
       }
     }
+    if (r.scores) {
+      const GaitProfile& p = *r.scores;
+      for (int s = 0; s < 2; ++s) {
+        const char* side = s == 0 ? "Left" : "Right";
+        for (std::size_t v = 0; v < kGpsVariableCount; ++v)
+          score_.bind(1, id)
+              .bind(2, side)
+              .bind(3, "GVS")
+              .bind(4, kGpsVariables[v])
+              .bind(5, p.gvs[static_cast<std::size_t>(s)][v])
+              .run();
+        score_.bind(1, id)
+            .bind(2, side)
+            .bind(3, "GPS")
+            .bind_null(4)
+            .bind(5, p.gps_side[static_cast<std::size_t>(s)])
+            .run();
+      }
+      score_.bind(1, id).bind(2, "Both").bind(3, "GPS").bind_null(4).bind(5, p.gps).run();
+    }
   }
 
   // INSERT INTO cycles ... VALUES (?, ?, ?, ?, ?, ?), ... with one row per point of a curve.
@@ -482,7 +520,7 @@ class ResultWriter {
   SqliteDatabase& db_;
   std::string options_, options_hash_;
   TrialDeleter del_;
-  SqliteStatement trial_, event_, cycle_, st_;
+  SqliteStatement trial_, event_, cycle_, st_, score_;
 };
 
 // ---- progress ----------------------------------------------------------------------------------
@@ -584,6 +622,13 @@ int run_batch(BatchOptions o) {
     if (r.trial == o.out || (fs::exists(o.out, ec) && fs::equivalent(r.trial, o.out, ec)))
       throw UsageError("--out is one of the trials; gaitkin never overwrites its input");
 
+  if (!o.norms.empty()) {
+    o.norms_data = std::make_shared<const Norms>(io::read_norms_json(o.norms));
+    Fnv1a f;
+    const std::string text = io::detail::read_file_text(o.norms);
+    f.add(text);
+    o.norms_hash = f.hex();
+  }
   auto db = open_results(o.out);
   const std::string options = options_json(o);
   Fnv1a oh;
@@ -762,13 +807,16 @@ int run_merge(const MergeOptions& o) {
       SqliteStatement st = db->prepare(
           "INSERT INTO main.spatiotemporal SELECT ?, side, cycle, parameter, value FROM "
           "shard.spatiotemporal WHERE trial_id = ?");
+      SqliteStatement sc = db->prepare(
+          "INSERT INTO main.scores SELECT ?, side, score, variable, value FROM shard.scores "
+          "WHERE trial_id = ?");
       for (const Pending& p : todo) {
         db->exec("BEGIN IMMEDIATE");
         try {
           del.run(p.path);
           ins.bind(1, p.id).run();
           const std::int64_t id = db->last_insert_rowid();
-          for (SqliteStatement* s : {&ev, &cy, &st}) s->bind(1, id).bind(2, p.id).run();
+          for (SqliteStatement* s : {&ev, &cy, &st, &sc}) s->bind(1, id).bind(2, p.id).run();
           db->exec("COMMIT");
         } catch (...) {
           db->exec("ROLLBACK");
@@ -793,7 +841,8 @@ Command add_batch(CLI::App& app) {
       app, "batch", "an archive's trials through one pipeline into a SQLite database",
       "gaitkin batch MANIFEST.csv|FOLDER -o|--out results.sqlite [--jobs N] [--shard I/N]\n"
       "                     [--body lower|full] [--kinetics] [--fill-gaps MAXFRAMES]\n"
-      "                     [--cutoff HZ [--order N]] [--points N] [--up AXIS]\n"
+      "                     [--cutoff HZ [--order N]] [--points N] [--norms norms.json]\n"
+      "                     [--up AXIS]\n"
       "       gaitkin batch merge SHARD.sqlite... -o|--out results.sqlite",
       "Runs every trial of MANIFEST (a CSV: trial,subject,static,visit,condition and any\n"
       "columns of your own, kept as the trial's attributes; paths relative to the manifest)\n"
@@ -826,6 +875,10 @@ Command add_batch(CLI::App& app) {
   sub->add_option("--points", o->points, "points per cycle (default 101; 51 for the GPS)")
       ->type_name("N")
       ->check(whole_number(2, 1001));
+  sub->add_option("--norms", o->norms,
+                  "normative data (gaitkin norms): each trial's GVS and GPS in the scores table")
+      ->type_name("norms.json")
+      ->check(existing_file());
   add_up(sub, o->up);
 
   CLI::App* merge = add_command(

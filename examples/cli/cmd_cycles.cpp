@@ -57,21 +57,7 @@ nlohmann::ordered_json maybe_number(double v) {
 nlohmann::ordered_json scores_json(const std::string& norms_path, const Table& table, int first,
                                    const std::vector<GaitEvent>& events) {
   const Norms norms = io::read_norms_json(norms_path);
-  std::vector<std::size_t> cols;
-  std::vector<std::string> names;
-  for (const char* side : {"L", "R"})
-    for (const char* v : kGpsVariables)
-      if (auto c = table.find(std::string(side) + v)) {
-        cols.push_back(*c);
-        names.push_back(std::string(side) + v);
-      }
-  const std::array<SideCycles, 2> cyc = cut_cycles(table, cols, first, events, norms.points);
-  std::map<std::string, std::vector<double>> means;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    const std::size_t side = names[k][0] == 'L' ? 0 : 1;
-    if (!cyc[side].curves.empty()) means[names[k]] = cyc[side].stats[k].mean;
-  }
-  const GaitProfile p = gait_profile(means, norms);
+  const GaitProfile p = trial_gait_profile(table, first, events, norms);
   nlohmann::ordered_json j;
   j["norms"] = norms_path;
   j["points"] = norms.points;

@@ -2,7 +2,9 @@
 // lab's control trials (mean and SD per variable and point over every cycle, and the
 // spatiotemporal parameters); gaitkin norms import FILE.gcd|FILE.csv -o norms.json: the formats
 // labs already have. docs/report.md, "Normative data".
+#include <array>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -31,6 +33,25 @@ TrialEvents trial_gait_events(const Trial& trial, const EventDetectionOptions& d
     out.vertical = d.info.vertical;
   }
   return out;
+}
+
+GaitProfile trial_gait_profile(const Table& table, int first_frame,
+                               const std::vector<GaitEvent>& events, const Norms& norms) {
+  std::vector<std::size_t> cols;
+  std::vector<std::string> names;
+  for (const char* side : {"L", "R"})
+    for (const char* v : kGpsVariables)
+      if (auto c = table.find(std::string(side) + v)) {
+        cols.push_back(*c);
+        names.push_back(std::string(side) + v);
+      }
+  const std::array<SideCycles, 2> cyc = cut_cycles(table, cols, first_frame, events, norms.points);
+  std::map<std::string, std::vector<double>> means;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::size_t side = names[k][0] == 'L' ? 0 : 1;
+    if (!cyc[side].curves.empty()) means[names[k]] = cyc[side].stats[k].mean;
+  }
+  return gait_profile(means, norms);
 }
 
 namespace {

@@ -12,6 +12,7 @@
 #include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/pig.hpp"
 #include "gaitkin/signal/events.hpp"
+#include "gaitkin/stats/scores.hpp"
 #include "gaitkin/subject.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
@@ -62,6 +63,11 @@ struct TrialEvents {
   std::optional<LabVertical> vertical;  ///< when detected
 };
 TrialEvents trial_gait_events(const Trial& trial, const EventDetectionOptions& detection);
+
+/// The GVS and GPS (stats/scores.hpp) of a table's Plug-in-Gait angles (columns named
+/// LPelvisAngles_X ...), each side's mean over its cycles of `events` at the norms' points.
+GaitProfile trial_gait_profile(const Table& table, int first_frame,
+                               const std::vector<GaitEvent>& events, const Norms& norms);
 
 /// A row of a trial manifest (manifest.cpp): a CSV with a header naming `trial` and optionally
 /// `subject`, `static`, `visit`, `condition`; other columns are the trial's attributes. Paths

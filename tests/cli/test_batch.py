@@ -284,3 +284,33 @@ def test_the_slurm_job_array_on_a_one_node_cluster(tmp_path):
     assert [s.name for s in shards] == ["shard_1.sqlite", "shard_2.sqlite"]
     gaitkin("batch", "merge", *shards, "-o", tmp_path / "merged.sqlite")
     assert content(tmp_path / "merged.sqlite") == content(tmp_path / "one.sqlite")
+
+
+def test_scores_against_norms_equal_gaitkin_cycles(tmp_path):
+    controls = [DATA / "c3d-formats" / "sample_03" / n for n in ("gait-pig-nz.c3d", "gait-pig.c3d")]
+    gaitkin("norms", "build", *controls, "-o", tmp_path / "norms.json")
+    trial = VICON / "Movement_trial.c3d"
+    write_manifest(tmp_path / "m.csv", [[trial, VICON / "Test.vsk", "", "V1", "c", "x"]])
+    gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "r.sqlite", "--norms",
+            tmp_path / "norms.json")
+    gaitkin("angles", trial, "--subject", VICON / "Test.vsk", "-o", tmp_path / "a.csv")
+    gaitkin("cycles", tmp_path / "a.csv", "--trial", trial, "-o", tmp_path / "c.csv", "--summary",
+            tmp_path / "s.json", "--norms", tmp_path / "norms.json")
+    want = json.loads((tmp_path / "s.json").read_text())["scores"]
+    db = sqlite3.connect(tmp_path / "r.sqlite")
+    got = {(side, score, var): v for side, score, var, v in
+           db.execute("SELECT side, score, variable, value FROM scores")}
+    assert len(got) == 2 * 10 + 1
+    for side in ("Left", "Right"):
+        for var, v in want["gvs"][side.lower()].items():
+            assert got[(side, "GVS", var)] == v, (side, var)
+        assert got[(side, "GPS", None)] == want["gps"][side.lower()]
+    assert got[("Both", "GPS", None)] == want["gps"]["overall"]
+    db.close()
+    # Other norms are other options: the trial is redone.
+    norms = json.loads((tmp_path / "norms.json").read_text())
+    norms["source"] = "edited"
+    (tmp_path / "norms.json").write_text(json.dumps(norms))
+    r = gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "r.sqlite", "--norms",
+                tmp_path / "norms.json")
+    assert "1 processed" in r.stderr
