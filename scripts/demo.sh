@@ -73,6 +73,27 @@ else
   echo "(skipped: $(tail -1 out/angles_gom.log))"
 fi
 echo
+echo "== how far from level walking: norms from sample_03's two walking trials (Vicon's angles),"
+echo "   the Gait Profile Score (Baker 2009) of the stair descent against them"
+s3=tests/data/c3d-formats/sample_03
+"$gk" norms build "$s3/gait-pig-nz.c3d" "$s3/gait-pig.c3d" -o out/norms.json 2> out/norms.log
+tail -1 out/norms.log
+"$gk" cycles out/angles.csv --trial "$data/Movement_trial.c3d" -o out/cycles.csv \
+  --summary out/summary.json --norms out/norms.json 2> out/cycles.log
+grep "GPS" out/cycles.log
+echo
+
+echo "== a batch: the bundled trials (and one truncated copy, which fails and is recorded) into SQLite"
+mkdir -p out/batch
+head -c 100000 "$data/Movement_trial.c3d" > out/batch/truncated.c3d
+printf 'trial,subject,static,visit,condition\n%s,%s,%s,V1,stairs\ntruncated.c3d,%s,,V1,stairs\n' \
+  "$(pwd)/$data/Movement_trial.c3d" "$(pwd)/$data/Test.vsk" "$(pwd)/$data/Static_trial.c3d" \
+  "$(pwd)/$data/Test.vsk" > out/batch/manifest.csv
+rm -f out/results.sqlite out/results.sqlite-wal out/results.sqlite-shm
+"$gk" batch out/batch/manifest.csv -o out/results.sqlite --norms out/norms.json 2> out/batch.log || true
+tail -1 out/batch.log
+echo
+
 echo "== the same from Python (examples/python/plugin_gait_example.py, import gaitkin)"
 if cmake --build build/release -j "$(nproc 2>/dev/null || echo 2)" --target gaitkin_python >/dev/null 2>&1; then
   PYTHONPATH=build/release/python "$py" examples/python/plugin_gait_example.py tests/data
@@ -86,4 +107,6 @@ echo "demo: the full body and its segments: out/full_body.csv, agreement out/agr
 echo "demo: the same by global optimisation: out/angles_gom.csv, agreement out/agreement_gom_with_vicon.csv"
 echo "demo: agreement with Vicon per angle: out/agreement_with_vicon.csv"
 echo "demo: kinetics (ground reaction, joint forces, moments, powers): out/kinetics.csv, agreement out/agreement_kinetics_with_vicon.csv"
+echo "demo: norms and scores: out/norms.json, out/summary.json (spatiotemporal parameters, GVS, GPS)"
+echo "demo: batch database: out/results.sqlite (docs/batch.md: schema and queries)"
 echo "demo: more: build/release/examples/cli/gaitkin --help"
