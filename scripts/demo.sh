@@ -83,6 +83,13 @@ tail -1 out/norms.log
 grep "GPS" out/cycles.log
 echo
 
+echo "== the clinical report: out/report.html (self-contained HTML; open it in any browser)"
+"$gk" report "$data/Movement_trial.c3d" --subject "$data/Test.vsk" --norms out/norms.json \
+  --title "Gait analysis report: the bundled Vicon trial against sample_03's walking norms" \
+  -o out/report.html 2> out/report.log
+tail -1 out/report.log
+echo
+
 echo "== a batch: the bundled trials (and one truncated copy, which fails and is recorded) into SQLite"
 mkdir -p out/batch
 head -c 100000 "$data/Movement_trial.c3d" > out/batch/truncated.c3d
@@ -109,4 +116,5 @@ echo "demo: agreement with Vicon per angle: out/agreement_with_vicon.csv"
 echo "demo: kinetics (ground reaction, joint forces, moments, powers): out/kinetics.csv, agreement out/agreement_kinetics_with_vicon.csv"
 echo "demo: norms and scores: out/norms.json, out/summary.json (spatiotemporal parameters, GVS, GPS)"
 echo "demo: batch database: out/results.sqlite (docs/batch.md: schema and queries)"
+echo "demo: the clinical report: out/report.html (open it: xdg-open out/report.html, or file://$(pwd)/out/report.html)"
 echo "demo: more: build/release/examples/cli/gaitkin --help"

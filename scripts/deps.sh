@@ -14,6 +14,7 @@ GAITKIN_PACKAGES=(
   libsqlite3-dev     # gaitkin batch's database
   sqlite3 parallel   # its tests: the sqlite3 shell, GNU parallel running shards
   slurm-wlm          # and a one-node Slurm cluster running its job array (scripts/slurm_local.sh)
+  chromium           # gaitkin report's test renders the page in headless Chromium
   libbenchmark-dev   # benchmarks/
   clang-format       # the style check
   python3-dev pybind11-dev      # the Python package (python/)
@@ -41,4 +42,14 @@ if [ "$(id -u)" -ne 0 ]; then
 fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
-$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# Ubuntu 22.04 has Chromium only as a snap (its apt package just installs the snap): there the
+# report's browser test needs `snap install chromium` (README), and the rest installs from apt.
+install=()
+for p in "${missing[@]}"; do
+  if [ "$p" = chromium ] && ! apt-cache show chromium >/dev/null 2>&1; then
+    echo "deps: no apt package chromium here (Ubuntu: snap install chromium); the report's browser test needs it" >&2
+    continue
+  fi
+  install+=("$p")
+done
+[ ${#install[@]} -eq 0 ] || $SUDO apt-get install -y -qq --no-install-recommends "${install[@]}"

@@ -197,10 +197,11 @@ endif()
 
 # ---- the gaitkin command ---------------------------------------------------
 if(GAITKIN_BUILD_CLI)
-  # gaitkin batch and gaitkin norms: pytest files (the database is read with Python's sqlite3,
-  # the norms checked with numpy); GNU parallel and Slurm for the batch.
+  # gaitkin batch, norms and report: pytest files (the database is read with Python's sqlite3,
+  # the norms checked with numpy, the report rendered by headless Chromium); GNU parallel and
+  # Slurm for the batch.
   if(Python3_EXECUTABLE)
-    foreach(_t batch norms)
+    foreach(_t batch norms report)
       add_test(NAME cli_${_t}
         COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_${_t}.py)

@@ -20,6 +20,7 @@ add_executable(gaitkin_cli
   cmd_kinect.cpp
   cmd_norms.cpp
   cmd_plates.cpp
+  cmd_report.cpp
 )
 # The subcommands include the same headers: compiled in unity batches the command builds in
 # about half the CPU time of one translation unit per file (docs/performance.md).

@@ -363,19 +363,6 @@ std::string attributes_json(const ManifestRow& r) {
   return j.dump();
 }
 
-const std::array<std::pair<const char*, double SpatiotemporalCycle::*>, 10> kParameters = {{
-    {"stride_time_s", &SpatiotemporalCycle::stride_time_s},
-    {"cadence_steps_per_min", &SpatiotemporalCycle::cadence_steps_per_min},
-    {"stride_length_mm", &SpatiotemporalCycle::stride_length_mm},
-    {"walking_speed_mm_per_s", &SpatiotemporalCycle::walking_speed_mm_s},
-    {"step_length_mm", &SpatiotemporalCycle::step_length_mm},
-    {"step_time_s", &SpatiotemporalCycle::step_time_s},
-    {"stance_pct", &SpatiotemporalCycle::stance_pct},
-    {"swing_pct", &SpatiotemporalCycle::swing_pct},
-    {"double_support_s", &SpatiotemporalCycle::double_support_s},
-    {"double_support_pct", &SpatiotemporalCycle::double_support_pct},
-}};
-
 // Deletes a trial's rows by path from database `schema` ("main"): the child tables' first (the
 // writer's connection does not enforce the foreign keys, whose checks cost a fifth of the write
 // time; a user's connection may), then the trial's.
@@ -479,7 +466,7 @@ class ResultWriter {
       const SpatiotemporalSide& st = s == 0 ? r.spatiotemporal.left : r.spatiotemporal.right;
       for (std::size_t n = 0; n <= st.cycles.size(); ++n) {
         const SpatiotemporalCycle& c = n < st.cycles.size() ? st.cycles[n] : st.mean;
-        for (const auto& [param, member] : kParameters) {
+        for (const auto& [param, member] : spatiotemporal_parameters()) {
           st_.bind(1, id).bind(2, name);
           n < st.cycles.size() ? st_.bind(3, n + 1) : st_.bind_null(3);  // NULL: the mean
           st_.bind(4, param).bind(5, c.*member).run();

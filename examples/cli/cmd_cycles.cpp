@@ -213,16 +213,7 @@ int run_cycles(const CyclesOptions& a) {
       };
       put("start_frame", c.start_frame);
       put("end_frame", c.end_frame);
-      put("stride_time_s", c.stride_time_s);
-      put("cadence_steps_per_min", c.cadence_steps_per_min);
-      put("stride_length_mm", c.stride_length_mm);
-      put("walking_speed_mm_per_s", c.walking_speed_mm_s);
-      put("step_length_mm", c.step_length_mm);
-      put("step_time_s", c.step_time_s);
-      put("stance_pct", c.stance_pct);
-      put("swing_pct", c.swing_pct);
-      put("double_support_s", c.double_support_s);
-      put("double_support_pct", c.double_support_pct);
+      for (const auto& [name, member] : spatiotemporal_parameters()) put(name, c.*member);
       return j;
     };
     nlohmann::ordered_json j;

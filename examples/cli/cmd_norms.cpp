@@ -66,19 +66,7 @@ struct NormsOptions {
 // stores (Vicon's model outputs), their names without a subject prefix.
 Table control_angles(const ManifestRow& row, const Trial& trial, const NormsOptions& o) {
   if (!row.subject.empty() || subject_from_parameters(trial.parameters).size() > 0) {
-    AnglesOptions a;
-    a.trial = row.trial;
-    a.subject = row.subject;
-    a.static_path = row.static_path;
-    if (!o.prefix.empty()) {
-      a.prefix = o.prefix;
-      a.given.insert("--prefix");
-    }
-    const PigModel model(angles_subject(a, trial, true).measurements);
-    PigTrialOptions po;
-    po.subject_prefix = marker_prefix(a, trial);
-    po.up = stated_up(o.up);
-    return pig_run_trial(model, trial, po).table;
+    return pig_of_trial(row.trial, trial, row.subject, row.static_path, o.prefix, o.up).table;
   }
   Table t = table_from_trial(trial);
   for (std::string& n : t.names) n = normalised_column_name(n);

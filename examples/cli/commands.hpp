@@ -38,6 +38,7 @@ Command add_info(CLI::App& app);
 Command add_kinect(CLI::App& app);
 Command add_norms(CLI::App& app);
 Command add_plates(CLI::App& app);
+Command add_report(CLI::App& app);
 
 /// `v` with `decimals` decimals, trailing zeros dropped ("377", "29.5"); in cmd_events.cpp.
 std::string short_decimal(double v, int decimals);
@@ -54,6 +55,13 @@ struct MarkerSteps {
   bool all_points = false;
 };
 void process_markers(Trial& trial, const MarkerSteps& steps, const char* who);
+
+/// Plug-in-Gait of `trial` (read from `path`) with the subject rules of `gaitkin angles`:
+/// `subject` (a file, or empty for the trial's PROCESSING group), `static_path` (the static
+/// calibration, or empty), `prefix` (empty: the file's one subject prefix), `up`; quiet.
+PigTrialResult pig_of_trial(const std::string& path, const Trial& trial, const std::string& subject,
+                            const std::string& static_path, const std::string& prefix,
+                            const std::string& up);
 
 /// A trial's gait events as `cycles`, `batch` and `norms build` take them: the stored ones,
 /// else those detected from the markers (with the vertical the detection decided).

@@ -132,6 +132,24 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool qu
   return out;
 }
 
+PigTrialResult pig_of_trial(const std::string& path, const Trial& trial, const std::string& subject,
+                            const std::string& static_path, const std::string& prefix,
+                            const std::string& up) {
+  AnglesOptions a;
+  a.trial = path;
+  a.subject = subject;
+  a.static_path = static_path;
+  if (!prefix.empty()) {
+    a.prefix = prefix;
+    a.given.insert("--prefix");
+  }
+  const PigModel model(angles_subject(a, trial, true).measurements);
+  PigTrialOptions po;
+  po.subject_prefix = marker_prefix(a, trial);
+  po.up = stated_up(up);
+  return pig_run_trial(model, trial, po);
+}
+
 Trial read_input(const std::string& path, bool quiet) {
   Trial t = io::read_trial(path);
   if (!quiet)

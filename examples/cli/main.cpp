@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
       {"agree", add_agree},     {"angles", add_angles}, {"batch", add_batch},
       {"convert", add_convert}, {"cycles", add_cycles}, {"events", add_events},
       {"filter", add_filter},   {"info", add_info},     {"kinect", add_kinect},
-      {"norms", add_norms},     {"plates", add_plates}, {"version", add_version}};
+      {"norms", add_norms},     {"plates", add_plates}, {"report", add_report},
+      {"version", add_version}};
   const std::string first = argc > 1 ? argv[1] : "";
   bool named = false;
   for (const auto& [name, add] : kCommands) named = named || first == name;

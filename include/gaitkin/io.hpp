@@ -14,6 +14,7 @@
 #include "gaitkin/io/mot.hpp"
 #include "gaitkin/io/norms.hpp"
 #include "gaitkin/io/pgm.hpp"
+#include "gaitkin/io/report.hpp"
 #include "gaitkin/io/subject_file.hpp"
 #include "gaitkin/io/subject_json.hpp"
 #include "gaitkin/io/svg.hpp"

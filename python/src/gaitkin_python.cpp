@@ -279,16 +279,7 @@ py::dict cycle_parameters(const gaitkin::SpatiotemporalCycle& c) {
   d["side"] = gaitkin::side_name(c.side);
   d["start_frame"] = c.start_frame;
   d["end_frame"] = c.end_frame;
-  d["stride_time_s"] = c.stride_time_s;
-  d["cadence_steps_per_min"] = c.cadence_steps_per_min;
-  d["stride_length_mm"] = c.stride_length_mm;
-  d["walking_speed_mm_per_s"] = c.walking_speed_mm_s;
-  d["step_length_mm"] = c.step_length_mm;
-  d["step_time_s"] = c.step_time_s;
-  d["stance_pct"] = c.stance_pct;
-  d["swing_pct"] = c.swing_pct;
-  d["double_support_s"] = c.double_support_s;
-  d["double_support_pct"] = c.double_support_pct;
+  for (const auto& [name, member] : gaitkin::spatiotemporal_parameters()) d[name] = c.*member;
   return d;
 }
 

@@ -10,10 +10,10 @@ ls -a "$d" > data_before.txt
 
 # ---- help and version ----------------------------------------------------------------------
 "$gk" --help > help.txt; rc=$?
-check "gaitkin --help lists every command" '[ $rc -eq 0 ] && for c in agree angles batch convert cycles events filter info kinect norms version; do grep -q "^  $c  " help.txt || exit 1; done'
+check "gaitkin --help lists every command" '[ $rc -eq 0 ] && for c in agree angles batch convert cycles events filter info kinect norms report version; do grep -q "^  $c  " help.txt || exit 1; done'
 "$gk" > nohelp.txt 2>&1; rc=$?
 check "gaitkin without a command prints the help and exits 2" '[ $rc -eq 2 ] && grep -q "^usage: gaitkin <command>" nohelp.txt'
-for c in agree angles batch convert cycles events filter info kinect norms version; do
+for c in agree angles batch convert cycles events filter info kinect norms report version; do
   "$gk" $c --help > h_$c.txt; rc=$?
   check "gaitkin $c --help: usage line, exit 0" '[ $rc -eq 0 ] && grep -q "^usage: gaitkin $c" h_$c.txt && grep -q -- "-h,--help" h_$c.txt'
 done
@@ -25,6 +25,7 @@ check "kinect --help explains every option" 'has_options h_kinect.txt --out --ma
 check "agree --help explains every option" 'has_options h_agree.txt --columns --resample --offset --format --plot'
 check "cycles --help explains every option" 'has_options h_cycles.txt --trial --points --out --plot --summary --norms'
 check "batch --help explains every option" 'has_options h_batch.txt --out --jobs --shard --body --kinetics --fill-gaps --cutoff --order --points --up'
+check "report --help explains every option" 'has_options h_report.txt --subject --static --prefix --norms --fill-gaps --points --title --up --out'
 "$gk" norms build --help > h_norms_build.txt
 check "norms build --help explains every option" 'has_options h_norms_build.txt --manifest --subject --static --prefix --points --subjects --up --out'
 check "events --help explains every option" 'has_options h_events.txt --detect --out'

@@ -25,6 +25,7 @@ struct SvgSeries {
   std::vector<double> band_low, band_high;  ///< optional shaded band, same length as x
   bool dashed = false;
   bool points = false;  ///< draw each (x, y) as a dot instead of a line (scatter plots)
+  double width = 1.8;   ///< line width (px): thin for single cycles, thick for a mean
 };
 
 /// One panel: its own axes.
@@ -253,8 +254,8 @@ inline std::string svg_string(const SvgFigure& fig) {
         }
         std::size_t j = i;
         while (j < n && std::isfinite(s.x[j]) && std::isfinite(s.y[j])) ++j;
-        o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"1.8\""
-          << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << " points=\"";
+        o << "<polyline fill=\"none\" stroke=\"" << s.colour << "\" stroke-width=\"" << num(s.width)
+          << "\"" << (s.dashed ? " stroke-dasharray=\"5,3\"" : "") << " points=\"";
         for (std::size_t m = i; m < j; ++m) o << num(X(s.x[m])) << ',' << num(Y(s.y[m])) << ' ';
         o << "\"/>\n";
         i = j;

@@ -27,6 +27,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gaitkin/error.hpp"
@@ -60,6 +61,29 @@ struct Spatiotemporal {
   std::string left_marker, right_marker;  ///< the heel (or ankle) markers used for lengths
   Eigen::Vector3d progression = Eigen::Vector3d::Zero();
 };
+
+/// The spatiotemporal parameters by the names gaitkin writes them under (`gaitkin cycles
+/// --summary`, the batch database, norms), in report order.
+inline constexpr std::size_t kSpatiotemporalParameterCount = 10;
+inline const std::array<std::pair<const char*, double SpatiotemporalCycle::*>,
+                        kSpatiotemporalParameterCount>&
+spatiotemporal_parameters() {
+  static const std::array<std::pair<const char*, double SpatiotemporalCycle::*>,
+                          kSpatiotemporalParameterCount>
+      p = {{
+          {"walking_speed_mm_per_s", &SpatiotemporalCycle::walking_speed_mm_s},
+          {"cadence_steps_per_min", &SpatiotemporalCycle::cadence_steps_per_min},
+          {"stride_length_mm", &SpatiotemporalCycle::stride_length_mm},
+          {"stride_time_s", &SpatiotemporalCycle::stride_time_s},
+          {"step_length_mm", &SpatiotemporalCycle::step_length_mm},
+          {"step_time_s", &SpatiotemporalCycle::step_time_s},
+          {"stance_pct", &SpatiotemporalCycle::stance_pct},
+          {"swing_pct", &SpatiotemporalCycle::swing_pct},
+          {"double_support_s", &SpatiotemporalCycle::double_support_s},
+          {"double_support_pct", &SpatiotemporalCycle::double_support_pct},
+      }};
+  return p;
+}
 
 namespace detail {
 

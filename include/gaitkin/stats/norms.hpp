@@ -94,16 +94,7 @@ class NormsBuilder {
       }
       const SpatiotemporalSide& p = s == 0 ? st.left : st.right;
       for (const SpatiotemporalCycle& c : p.cycles) {
-        add_value("stride_time_s", c.stride_time_s);
-        add_value("cadence_steps_per_min", c.cadence_steps_per_min);
-        add_value("stride_length_mm", c.stride_length_mm);
-        add_value("walking_speed_mm_per_s", c.walking_speed_mm_s);
-        add_value("step_length_mm", c.step_length_mm);
-        add_value("step_time_s", c.step_time_s);
-        add_value("stance_pct", c.stance_pct);
-        add_value("swing_pct", c.swing_pct);
-        add_value("double_support_s", c.double_support_s);
-        add_value("double_support_pct", c.double_support_pct);
+        for (const auto& [name, member] : spatiotemporal_parameters()) add_value(name, c.*member);
       }
     }
   }

@@ -1,0 +1,154 @@
+# gaitkin report (docs/report.md): a two-trial visit against norms built from sample_03's
+# walking trials, checked as a file (self-contained: no script, nothing fetched) and as Debian's
+# headless Chromium renders it (the sections, panels, tables and scores in the DOM, no console
+# error, a screenshot that is not blank). Run by ctest (cli_report) with GAITKIN_CLI and
+# GAITKIN_TEST_DATA_DIR set. Chromium that cannot start fails the test; it never passes.
+import json
+import os
+import pathlib
+import re
+import shutil
+import struct
+import subprocess
+import zlib
+
+import pytest
+
+CLI = os.environ.get("GAITKIN_CLI", "")
+DATA = pathlib.Path(os.environ.get("GAITKIN_TEST_DATA_DIR", "tests/data"))
+VICON = DATA / "vicon-pig"
+CONTROLS = [DATA / "c3d-formats" / "sample_03" / n for n in ("gait-pig-nz.c3d", "gait-pig.c3d")]
+
+pytestmark = pytest.mark.skipif(not CLI, reason="GAITKIN_CLI unset (run by ctest)")
+
+
+def gaitkin(*args, check=True):
+    return subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, check=check)
+
+
+def chromium(*args):
+    exe = shutil.which("chromium") or shutil.which("chromium-browser")
+    assert exe, "Debian's chromium is not installed (scripts/deps.sh installs it)"
+    flags = ["--headless", "--disable-gpu", "--no-first-run", "--disable-dev-shm-usage",
+             "--hide-scrollbars", "--enable-logging=stderr", "--v=0"]
+    if os.geteuid() == 0:
+        flags.append("--no-sandbox")  # Chromium refuses to run as root with its sandbox
+    r = subprocess.run([exe, *flags, *args], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, "chromium could not render the page:\n" + r.stderr[-2000:]
+    return r
+
+
+def png_pixels(path):
+    """(width, height, rows of RGB(A) bytes) of an 8-bit PNG, unfiltered."""
+    data = pathlib.Path(path).read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, idat, w = 8, b"", 0
+    while pos < len(data):
+        n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if kind == b"IHDR":
+            w, h, depth, colour = struct.unpack(">IIBB", body[:10])
+            assert depth == 8 and colour in (2, 6)
+            bpp = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + n
+    raw = zlib.decompress(idat)
+    stride = w * bpp
+    rows, prev = [], bytearray(stride)
+    for y in range(h):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return w, h, bpp, rows
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    d = tmp_path_factory.mktemp("report")
+    gaitkin("norms", "build", *CONTROLS, "-o", d / "norms.json")
+    shutil.copyfile(VICON / "Movement_trial.c3d", d / "second.c3d")
+    r = gaitkin("report", VICON / "Movement_trial.c3d", d / "second.c3d", "--subject",
+                VICON / "Test.vsk", "--norms", d / "norms.json", "-o", d / "report.html")
+    return d, r
+
+
+def test_the_report_is_self_contained_and_has_every_part(report):
+    d, r = report
+    html = (d / "report.html").read_text()
+    assert "<script" not in html.lower()
+    assert not re.search(r"""(src|href)\s*=\s*["']?(https?:|//)""", html, re.I)
+    assert "@import" not in html and "url(" not in html
+    for section in ("kinematics", "spatiotemporal", "scores", "events", "quality"):
+        assert f'<section id="{section}"' in html, section
+    assert "@media print" in html and "page-break-before" in html
+    # The visit's GPS equals the single trial's (the two trials are the same recording),
+    # as `gaitkin cycles --norms` computes it.
+    gaitkin("angles", VICON / "Movement_trial.c3d", "--subject", VICON / "Test.vsk", "-o",
+            d / "a.csv")
+    gaitkin("cycles", d / "a.csv", "--trial", VICON / "Movement_trial.c3d", "-o", d / "c.csv",
+            "--summary", d / "s.json", "--norms", d / "norms.json")
+    gps = json.loads((d / "s.json").read_text())["scores"]["gps"]["overall"]
+    assert f"GPS {gps:.2f} deg" in html
+    assert "report: GPS" in r.stderr
+
+
+def test_chromium_renders_every_panel_table_and_score(report):
+    d, _ = report
+    url = (d / "report.html").as_uri()
+    r = chromium("--dump-dom", url)
+    dom = r.stdout
+    for section in ("kinematics", "spatiotemporal", "scores", "events", "quality"):
+        assert f'id="{section}"' in dom, section
+    # Twelve kinematic panels and foot progression, each titled.
+    for title in ("Pelvic tilt", "Pelvic obliquity", "Pelvic rotation", "Hip flexion",
+                  "Hip adduction", "Hip rotation", "Knee flexion", "Knee varus", "Knee rotation",
+                  "Ankle dorsiflexion", "Ankle inversion", "Ankle rotation", "Foot progression"):
+        assert f">{title}</text>" in dom, title
+    assert dom.count("<svg") >= 3  # the panels, foot progression, the MAP
+    assert dom.count('class="bar"') == 2 * 10  # nine GVS and the GPS per side
+    assert dom.count("<table") == 2 + 2 + 1  # parameters, scores, two trials' events, quality
+    assert "walking_speed_mm_per_s" in dom and "Foot Strike" in dom
+    console = [l for l in r.stderr.splitlines() if "CONSOLE" in l or "Uncaught" in l]
+    assert not console, console
+
+
+def test_the_rendered_page_is_not_blank(report):
+    d, _ = report
+    shot = d / "report.png"
+    chromium("--screenshot=" + str(shot), "--window-size=1100,1400",
+             (d / "report.html").as_uri())
+    w, h, bpp, rows = png_pixels(shot)
+    assert (w, h) == (1100, 1400)
+    dark = coloured = 0
+    for row in rows[::4]:
+        for x in range(0, w * bpp, 4 * bpp):
+            r, g, b = row[x], row[x + 1], row[x + 2]
+            dark += r < 100 and g < 100 and b < 100
+            coloured += (r > 150 and g < 90 and b < 90) or (g > 120 and r < 90 and b < 90)
+    total = (h // 4) * (w // 4)
+    assert dark > 0.002 * total, "no text or axes drawn"
+    assert coloured > 0.0005 * total, "no red or green curves drawn"
+
+
+def test_refusals(report, tmp_path):
+    d, _ = report
+    r = gaitkin("report", VICON / "Movement_trial.c3d", "--subject", VICON / "Test.vsk", "-o",
+                tmp_path / "r.txt", check=False)
+    assert r.returncode == 2
+    r = gaitkin("report", VICON / "Movement_trial.c3d", "--subject", tmp_path / "none.vsk", "-o",
+                tmp_path / "r.html", check=False)
+    assert r.returncode == 2 and not (tmp_path / "r.html").exists()
