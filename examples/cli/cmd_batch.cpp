@@ -265,7 +265,6 @@ std::string options_json(const BatchOptions& o) {
 }
 
 struct TrialResult {
-  std::size_t index = 0;  // in the run's trial list
   ManifestRow row;
   std::string hash;
   bool skipped = false, ok = false;
@@ -647,7 +646,6 @@ int run_batch(BatchOptions o) {
   std::deque<TrialResult> ready;
   const auto compute = [&](std::size_t i) {
     TrialResult r;
-    r.index = i;
     r.row = unique[i];
     const auto t0 = std::chrono::steady_clock::now();
     try {

@@ -48,10 +48,6 @@ struct CyclesOptions {
   long points = 101;
 };
 
-nlohmann::ordered_json maybe_number(double v) {
-  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
-
 // --norms: the GVS, the GPS per side and overall (stats/scores.hpp) of the subject's mean
 // curves at the norms' points, reported on stderr too.
 nlohmann::ordered_json scores_json(const std::string& norms_path, const Table& table, int first,
@@ -66,11 +62,12 @@ nlohmann::ordered_json scores_json(const std::string& norms_path, const Table& t
   for (int s = 0; s < 2; ++s) {
     nlohmann::ordered_json side;
     for (std::size_t v = 0; v < kGpsVariableCount; ++v)
-      side[kGpsVariables[v]] = maybe_number(p.gvs[static_cast<std::size_t>(s)][v]);
+      side[kGpsVariables[v]] = io::detail::json_number(p.gvs[static_cast<std::size_t>(s)][v]);
     gvs[s == 0 ? "left" : "right"] = side;
-    gps[s == 0 ? "left" : "right"] = maybe_number(p.gps_side[static_cast<std::size_t>(s)]);
+    gps[s == 0 ? "left" : "right"] =
+        io::detail::json_number(p.gps_side[static_cast<std::size_t>(s)]);
   }
-  gps["overall"] = maybe_number(p.gps);
+  gps["overall"] = io::detail::json_number(p.gps);
   j["gvs"] = gvs;
   j["gps"] = gps;
   std::fprintf(stderr, "cycles: GPS %.2f deg (left %.2f, right %.2f) against %s\n", p.gps,
