@@ -1,21 +1,21 @@
 // Kinect IR tracking speed: frames per second for one 512 x 424 frame (synthetic walk of
-// tests/support/kinect_renderer.hpp, twelve marker pairs), with search domains (the thesis's
+// include/gaitkin/kinect/render.hpp, twelve marker pairs), with search domains (the thesis's
 // speed-up, and gaitkin's default with prediction) against whole-image search, plus the parts:
 // the exact back-projection of one pixel and the thesis's Eq. 3.2. Figures in
 // docs/performance.md ("Kinect IR tracking").
 #include <benchmark/benchmark.h>
 
-#include "../tests/support/kinect_renderer.hpp"
 #include "gaitkin/kinect/ir_tracking.hpp"
+#include "gaitkin/kinect/render.hpp"
 
 namespace {
 
 struct Scene {
   gaitkin::Camera cam{gaitkin::kinect_v2_ir_intrinsics()};
-  std::vector<gaitkin_test::RenderedFrame> frames;
+  std::vector<gaitkin::RenderedKinectFrame> frames;
   Scene() {
-    gaitkin_test::RenderOptions ro;
-    gaitkin_test::KinectRenderer r(cam, ro);
+    gaitkin::KinectWalkOptions ro;
+    gaitkin::KinectWalkRenderer r(cam, ro);
     for (int i = 0; i < 8; ++i) frames.push_back(r.render(i));
   }
 };

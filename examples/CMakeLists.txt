@@ -31,3 +31,20 @@ gaitkin_project_options(kinect_wand_test)
 if(GAITKIN_BUILD_TESTS)
   add_test(NAME example_kinect_wand_test COMMAND kinect_wand_test --repeats 3)
 endif()
+add_executable(kinect_render kinect_render.cpp)
+target_link_libraries(kinect_render PRIVATE gaitkin::io)
+gaitkin_project_options(kinect_render)
+if(GAITKIN_BUILD_TESTS)
+  # A short recording, then the same folder again: the second run must keep it (exit 1).
+  set(_render_dir "${CMAKE_CURRENT_BINARY_DIR}/kinect_render_test")
+  add_test(NAME example_kinect_render
+    COMMAND kinect_render ${_render_dir} --frames 3 --skeleton-error 30 --occlude RKNE:1:2 --overwrite)
+  add_test(NAME example_kinect_render_keeps COMMAND kinect_render ${_render_dir} --frames 3)
+  set_tests_properties(example_kinect_render PROPERTIES FIXTURES_SETUP kinect_render_dir)
+  set_tests_properties(example_kinect_render_keeps PROPERTIES WILL_FAIL TRUE
+                       FIXTURES_REQUIRED kinect_render_dir)
+endif()
+# The table of docs/kinect.md ("Larger skeleton errors"); not a test (a minute of rendering).
+add_executable(kinect_tracking_sweep kinect_tracking_sweep.cpp)
+target_link_libraries(kinect_tracking_sweep PRIVATE gaitkin::core)
+gaitkin_project_options(kinect_tracking_sweep)

@@ -10,7 +10,7 @@ py=/usr/bin/python3
 [ -x "$py" ] || py=$(command -v python3)
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DGAITKIN_CLI_CXX_FLAGS= \
   -DGAITKIN_PYTHON_CXX_FLAGS= -DPython3_EXECUTABLE="$py" >/dev/null
-cmake --build build/release -j "$(nproc 2>/dev/null || echo 2)" --target gaitkin_cli
+cmake --build build/release -j "$(nproc 2>/dev/null || echo 2)" --target gaitkin_cli kinect_render
 
 gk=build/release/examples/cli/gaitkin
 data=tests/data/vicon-pig
@@ -101,6 +101,30 @@ rm -f out/results.sqlite out/results.sqlite-wal out/results.sqlite-shm
 tail -1 out/batch.log
 echo
 
+echo "== the thesis's accuracy analysis on a rendered Kinect v2 recording (examples/kinect_render;"
+echo "   rendered data, not a real Kinect: docs/kinect.md). IR markers tracked (gaitkin kinect),"
+echo "   Plug-in-Gait on them and the Kinect skeleton's own angles, each against Plug-in-Gait on"
+echo "   the rendered truth"
+kw=out/kinect_walk
+build/release/examples/kinect_render "$kw" --frames 60 --start 3000 --end 1500 --skeleton-error 20 \
+  --seed 1 --occlude LKNE:20:24 --overwrite 2> out/kinect_render.log
+tail -1 out/kinect_render.log
+"$gk" kinect "$kw" --frame gait --out out/kinect_markers.csv 2> out/kinect_track.log
+awk '/frames tracked/ { n++; if ($2 + 0 < m || m == "") m = $2 + 0 } END { printf "tracked: %d landmarks, the least seen in %d of 60 frames (LKNE, hidden for 4)\n", n, m }' out/kinect_track.log
+"$gk" angles "$kw/truth.csv" --subject "$kw/subject.json" --up +z --out out/kinect_truth_angles.csv 2> /dev/null
+"$gk" angles out/kinect_markers.csv --subject "$kw/subject.json" --up +z --out out/kinect_ir_angles.csv 2> /dev/null
+"$gk" angles --kinect-skeleton "$kw/skeleton.csv" --out out/kinect_skeleton_angles.csv 2> /dev/null
+kcols=LPelvisAngles_X,RHipAngles_X,RHipAngles_Y,RKneeAngles_X,RAnkleAngles_X,LHipAngles_X,LKneeAngles_X,LAnkleAngles_X
+"$gk" agree out/kinect_truth_angles.csv out/kinect_ir_angles.csv --columns "$kcols" --format csv > out/kinect_agreement_ir.csv
+"$gk" agree out/kinect_truth_angles.csv out/kinect_skeleton_angles.csv --columns "$kcols" --format csv > out/kinect_agreement_skeleton.csv
+printf '%-16s | %-29s | %-29s\n' "" "IR markers + Plug-in-Gait" "Kinect skeleton (chapter 2)"
+printf '%-16s | %6s %6s %8s %6s | %6s %6s %8s %6s\n' angle r CCC "ICC(A,1)" RMSE r CCC "ICC(A,1)" RMSE
+paste -d, out/kinect_agreement_ir.csv out/kinect_agreement_skeleton.csv | awk -F, 'NR > 1 && $1 != "average" {
+  printf "%-16s | %6.3f %6.3f %8.3f %6.2f | %6.3f %6.3f %8.3f %6.2f\n", $1, $3, $6, $9, $15, $21, $24, $27, $33 }'
+echo "(degrees; r undefined where the rendered angle is constant; pelvis tilt rests on SACR"
+echo " estimated from the skeleton's SpineBase, as in the thesis)"
+echo
+
 echo "== the same from Python (examples/python/plugin_gait_example.py, import gaitkin)"
 if cmake --build build/release -j "$(nproc 2>/dev/null || echo 2)" --target gaitkin_python >/dev/null 2>&1; then
   PYTHONPATH=build/release/python "$py" examples/python/plugin_gait_example.py tests/data
@@ -116,5 +140,6 @@ echo "demo: agreement with Vicon per angle: out/agreement_with_vicon.csv"
 echo "demo: kinetics (ground reaction, joint forces, moments, powers): out/kinetics.csv, agreement out/agreement_kinetics_with_vicon.csv"
 echo "demo: norms and scores: out/norms.json, out/summary.json (spatiotemporal parameters, GVS, GPS)"
 echo "demo: batch database: out/results.sqlite (docs/batch.md: schema and queries)"
+echo "demo: the Kinect analysis: out/kinect_walk (recording, truth.csv, subject.json), out/kinect_markers.csv, agreement out/kinect_agreement_ir.csv and out/kinect_agreement_skeleton.csv"
 echo "demo: the clinical report: out/report.html (open it: xdg-open out/report.html, or file://$(pwd)/out/report.html)"
 echo "demo: more: build/release/examples/cli/gaitkin --help"

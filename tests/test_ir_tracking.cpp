@@ -1,7 +1,7 @@
 // Tests of include/gaitkin/kinect/image.hpp, ir_tracking.hpp, io/pgm.hpp and
 // io/kinect_recording.hpp: hand-made images (components, centroids, morphology), depth sampling,
 // search-domain expressions and presets, DOMAINS.csv and PGM round trips, and end-to-end tracking
-// of a synthetic recording (tests/support/kinect_renderer.hpp) against its ground truth.
+// of a synthetic recording (include/gaitkin/kinect/render.hpp) against its ground truth.
 #include <catch2/catch.hpp>
 
 #include <sys/stat.h>
@@ -16,7 +16,7 @@
 #include "gaitkin/io/pgm.hpp"
 #include "gaitkin/kinect/image.hpp"
 #include "gaitkin/kinect/ir_tracking.hpp"
-#include "support/kinect_renderer.hpp"
+#include "gaitkin/kinect/render.hpp"
 
 using gaitkin::Blob;
 using gaitkin::ImageF;
@@ -50,7 +50,7 @@ struct Figures {
   /// Scores one landmark `k` of one frame: `seen` and its position `p` against the frame's
   /// truth. A swap: closer to another landmark's truth than to its own; beyond 25 mm of its
   /// own truth a position is a false positive.
-  void add(const gaitkin_test::RenderedFrame& truth, int k, bool seen, const Eigen::Vector3d& p) {
+  void add(const gaitkin::RenderedKinectFrame& truth, int k, bool seen, const Eigen::Vector3d& p) {
     if (!truth.visible[k]) {
       ++occluded;
       if (!seen) ++occluded_nan;
@@ -75,27 +75,27 @@ struct Figures {
 };
 
 // The frames of a synthetic walk, rendered once and shared by the runs below.
-std::vector<gaitkin_test::RenderedFrame> render_walk(const gaitkin_test::RenderOptions& ro,
-                                                     int frames) {
+std::vector<gaitkin::RenderedKinectFrame> render_walk(const gaitkin::KinectWalkOptions& ro,
+                                                      int frames) {
   const gaitkin::Camera cam(gaitkin::kinect_v2_ir_intrinsics());
-  gaitkin_test::KinectRenderer r(cam, ro);
-  std::vector<gaitkin_test::RenderedFrame> out;
+  gaitkin::KinectWalkRenderer r(cam, ro);
+  std::vector<gaitkin::RenderedKinectFrame> out;
   for (int i = 0; i < frames; ++i) out.push_back(r.render(i));
   return out;
 }
 
 Figures run(const gaitkin::MarkerSet& set, gaitkin::TrackerOptions opt,
-            const std::vector<gaitkin_test::RenderedFrame>& walk) {
+            const std::vector<gaitkin::RenderedKinectFrame>& walk) {
   const gaitkin::Camera cam(gaitkin::kinect_v2_ir_intrinsics());
   gaitkin::IrTracker tracker(cam, set, opt);
   Figures fig;
-  for (const gaitkin_test::RenderedFrame& f : walk) {
+  for (const gaitkin::RenderedKinectFrame& f : walk) {
     const auto& out = tracker.track(f.ir, f.depth, f.skeleton);
     for (std::size_t l = 0; l < out.size(); ++l) {
       // The renderer's landmark of the same name.
       int k = -1;
       for (int j = 0; j < 12; ++j)
-        if (set.landmarks[l].name == gaitkin_test::kLandmarks[j]) k = j;
+        if (set.landmarks[l].name == gaitkin::kKinectWalkLandmarks[j]) k = j;
       REQUIRE(k >= 0);
       fig.add(f, k, out[l].seen, out[l].p_cam);
     }
@@ -287,13 +287,28 @@ TEST_CASE("DOMAINS.csv round trip and errors", "[ir][io]") {
       CHECK(back.landmarks[i].lateral_mm == set.landmarks[i].lateral_mm);
       CHECK(back.landmarks[i].shape == set.landmarks[i].shape);
       CHECK(back.landmarks[i].depth_joint == set.landmarks[i].depth_joint);
+      CHECK(back.landmarks[i].in_front_of == set.landmarks[i].in_front_of);
+      CHECK(back.landmarks[i].in_front_mm == set.landmarks[i].in_front_mm);
     }
   }
+  // gaitkin's set orders each toe in front of its own side's ankle; the thesis's has no order.
+  const auto human = gaitkin::gaitkin_human_marker_set();
+  int ordered = 0;
+  for (const auto& d : human.landmarks)
+    if (!d.in_front_of.empty()) {
+      ++ordered;
+      CHECK(d.name.substr(1) == "TOE");
+      CHECK(d.in_front_of == d.name.substr(0, 1) + "ANK");
+      CHECK(d.in_front_mm == 40.0);
+    }
+  CHECK(ordered == 2);
+  for (const auto& d : gaitkin::thesis_human_marker_set().landmarks) CHECK(d.in_front_of.empty());
   const auto write = [&](const std::string& text) {
     std::ofstream out(path);
     out << text;
   };
-  const std::string head = std::string(gaitkin::io::kDomainsHeader) + "\n";
+  // The nine-column files written before the landmark order was added read with no order.
+  const std::string head = std::string(gaitkin::io::kDomainsHeaderV1) + "\n";
   write(head + "# a comment\nRX,pair,u(KneeRight),v(KneeRight),10,0,0,circle,KneeRight\n");
   CHECK(gaitkin::io::read_domains_csv(path).landmarks.size() == 1);
   write(head + "RX,pair,u(KneeRight),v(Knee),10,0,0,circle,KneeRight\n");
@@ -308,6 +323,28 @@ TEST_CASE("DOMAINS.csv round trip and errors", "[ir][io]") {
   CHECK_THROWS_WITH(gaitkin::io::read_domains_csv(path), Catch::Contains("header"));
   write(head);
   CHECK_THROWS_WITH(gaitkin::io::read_domains_csv(path), Catch::Contains("at least one"));
+  // The order columns: a landmark in front of another; unknown names and negative distances.
+  const std::string head2 = std::string(gaitkin::io::kDomainsHeader) + "\n";
+  const std::string ank = "RA,pair,u(AnkleRight),v(AnkleRight),0,90,0,circle,AnkleRight,,0\n";
+  write(head2 + ank + "RT,pair,u(FootRight),v(FootRight),0,90,0,circle,FootRight,RA,40\n");
+  const gaitkin::MarkerSet ordered_set = gaitkin::io::read_domains_csv(path);
+  REQUIRE(ordered_set.landmarks.size() == 2);
+  CHECK(ordered_set.landmarks[0].in_front_of.empty());
+  CHECK(ordered_set.landmarks[1].in_front_of == "RA");
+  CHECK(ordered_set.landmarks[1].in_front_mm == 40.0);
+  write(head2 + ank + "RT,pair,u(FootRight),v(FootRight),0,90,0,circle,FootRight,RX,40\n");
+  CHECK_THROWS_WITH(gaitkin::io::read_domains_csv(path), Catch::Contains("'RX'"));
+  write(head2 + ank + "RT,pair,u(FootRight),v(FootRight),0,90,0,circle,FootRight,RT,40\n");
+  CHECK_THROWS_AS(gaitkin::io::read_domains_csv(path), gaitkin::FormatError);
+  write(head2 + ank + "RT,pair,u(FootRight),v(FootRight),0,90,0,circle,FootRight,RA,-5\n");
+  CHECK_THROWS_WITH(gaitkin::io::read_domains_csv(path), Catch::Contains("in_front_mm"));
+  write(head2 + "RT,pair,u(FootRight),v(FootRight),0,90,0,circle,FootRight\n");
+  CHECK_THROWS_WITH(gaitkin::io::read_domains_csv(path), Catch::Contains("expected 11 cells"));
+  // The tracker refuses an order naming no landmark of its set.
+  gaitkin::MarkerSet bad = ordered_set;
+  bad.landmarks[1].in_front_of = "LA";
+  const gaitkin::Camera cam(gaitkin::kinect_v2_ir_intrinsics());
+  CHECK_THROWS_AS(gaitkin::IrTracker(cam, bad), gaitkin::InvalidArgument);
 }
 
 TEST_CASE("16-bit PGM: round trip, 8-bit input, corrupt files", "[io][pgm]") {
@@ -357,7 +394,7 @@ TEST_CASE("tracking a synthetic walk: gaitkin's default against the thesis's met
   // The renderer's truth is the skin point between the markers, so the expected error is the
   // depth noise averaged over the disk (about 0.5 mm) plus the centroid error (a tenth of a
   // pixel is 0.7 mm at 2.6 m).
-  gaitkin_test::RenderOptions ro;
+  gaitkin::KinectWalkOptions ro;
   ro.frames = kFrames;
   ro.occl_from = 8;
   ro.occl_to = 11;
@@ -392,6 +429,54 @@ TEST_CASE("tracking a synthetic walk: gaitkin's default against the thesis's met
   CHECK(w.mean() == Approx(g.mean()).epsilon(1e-9));
 }
 
+TEST_CASE("larger skeleton errors: the toe never takes the ankle's markers", "[ir][tracking]") {
+  // With 30-40 mm of skeleton error the foot joint can sit behind the ankle; before the toe
+  // was ordered in front of the ankle (LandmarkDomain::in_front_of), these seeds started the
+  // toe's track on the ankle's markers in the first frame and kept it (30 mm, seed 1: 82 %
+  // tracked, 51 swapped landmark-frames; 40 mm, seed 4: 88 %, 18; seed 7: both sides), and with the
+  // 70 mm ankle domain 40 mm seed 20 tracked 94.7 %. The issue's acceptance for each: at least 95 %
+  // of the visible landmark-frames, no swap, mean within 3 mm, NaN while occluded. The sanitizer
+  // build renders 12 frames of two of them, where the first frames weigh too much for the
+  // rate; docs/kinect.md has the table over 24 seeds per level.
+  struct Case {
+    double error_mm;
+    unsigned seed;
+  };
+#ifdef GAITKIN_SANITIZE_BUILD
+  const std::vector<Case> cases = {{30, 1}, {40, 4}};
+#else
+  const std::vector<Case> cases = {{30, 1}, {40, 4}, {40, 7}, {40, 20}};
+#endif
+  for (const Case& c : cases) {
+    gaitkin::KinectWalkOptions ro;
+    ro.frames = kFrames;
+    ro.seed = c.seed;
+    ro.skeleton_error_mm = c.error_mm;
+    ro.occl_from = 8;
+    ro.occl_to = 11;
+    const auto walk = render_walk(ro, kFrames);
+    const Figures g = run(gaitkin::gaitkin_human_marker_set(), {}, walk);
+    INFO(c.error_mm << " mm, seed " << c.seed << ": tracked " << g.tracked << "/" << g.visible
+                    << ", mean " << g.mean() << " mm, swaps " << g.swaps);
+    if (kFrames == 30) CHECK(g.rate() >= 0.95);
+    CHECK(g.tracked > 0);
+    CHECK(g.mean() <= 3.0);
+    CHECK(g.swaps == 0);
+    CHECK(g.false_positive == 0);
+    CHECK(g.occluded == 3);
+    CHECK(g.occluded_nan == g.occluded);
+    // The order follows the walking direction: told wrongly that the subject walks away,
+    // the tracker must put each toe behind its ankle, and the two swap labels (which is why
+    // `gaitkin kinect --walking` has to be right).
+    if (c.seed == cases.front().seed && c.error_mm == cases.front().error_mm) {
+      gaitkin::TrackerOptions away;
+      away.walking = gaitkin::WalkingDirection::AwayFromCamera;
+      const Figures a = run(gaitkin::gaitkin_human_marker_set(), away, walk);
+      CHECK(a.swaps >= 2 * (kFrames - 4));
+    }
+  }
+}
+
 TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command line",
           "[ir][tracking][cli]") {
   // The recording format written to disk (PGM frames, frames.csv, skeleton.csv in metres),
@@ -400,14 +485,14 @@ TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command l
   const std::string dir = temp_path("kinect_recording");
   ::mkdir(dir.c_str(), 0755);
   const gaitkin::Camera cam(gaitkin::kinect_v2_ir_intrinsics());
-  gaitkin_test::RenderOptions ro;
+  gaitkin::KinectWalkOptions ro;
   ro.frames = kEndToEndFrames;
   ro.seed = 5;
   ro.occluded = "RKNE";
   ro.occl_from = 4;
   ro.occl_to = 7;
-  gaitkin_test::KinectRenderer r(cam, ro);
-  const auto truth = gaitkin_test::write_recording(r, kEndToEndFrames, dir);
+  gaitkin::KinectWalkRenderer r(cam, ro);
+  const auto truth = gaitkin::io::write_rendered_recording(r, dir);
   // The skeleton reads back in mm, in the camera frame.
   const auto skel = gaitkin::io::read_kinect_skeleton_csv(dir + "/skeleton.csv");
   REQUIRE(skel.size() == truth.size());
@@ -434,7 +519,7 @@ TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command l
   Figures fig;
   for (std::size_t f = 0; f < truth.size(); ++f)
     for (int k = 0; k < 12; ++k) {
-      const Eigen::Vector3d p = trial.point(f, trial.index_of(gaitkin_test::kLandmarks[k]));
+      const Eigen::Vector3d p = trial.point(f, trial.index_of(gaitkin::kKinectWalkLandmarks[k]));
       fig.add(truth[f], k, p.allFinite(), p);
     }
   INFO("end to end: tracked " << fig.tracked << "/" << fig.visible << ", mean " << fig.mean()
@@ -457,7 +542,7 @@ TEST_CASE("one marker of a pair hidden: the landmark is NaN, never a guess", "[i
   // Only the first marker of LANK's pair is hidden for most of the walk; the lone second
   // marker must not be paired with a neighbour's (the ankle's toe pair is 10 px away), and
   // every other landmark stays tracked and right.
-  gaitkin_test::RenderOptions ro;
+  gaitkin::KinectWalkOptions ro;
   ro.frames = kFrames;
   ro.seed = 3;
   ro.occluded = "LANK";

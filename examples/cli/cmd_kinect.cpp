@@ -43,7 +43,7 @@ int run_kinect(const KinectOptions& a) {
   const std::string& frame = a.frame;
   opt.gait_frame = frame == "gait";
   if (a.sacrum == "thesis") opt.sacrum = SacrumEstimate::ThesisLiteral;
-  if (a.walking == "away") opt.walking = WalkingDirection::AwayFromCamera;
+  if (a.walking == "away") opt.tracker.walking = WalkingDirection::AwayFromCamera;
 
   std::vector<io::LandmarkReport> report;
   const Trial trial = io::track_recording(folder, camera, set, opt, &report);

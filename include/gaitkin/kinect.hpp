@@ -6,4 +6,5 @@
 #include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/kinect/image.hpp"
 #include "gaitkin/kinect/ir_tracking.hpp"
+#include "gaitkin/kinect/render.hpp"
 #include "gaitkin/kinect/skeleton.hpp"

@@ -129,7 +129,7 @@ void bind_kinect(py::module_& m) {
         else if (sacrum != "behind-above")
           throw gaitkin::InvalidArgument("sacrum: expected 'behind-above' or 'thesis', got '" +
                                          sacrum + "'");
-        opt.walking = walking_of(walking);
+        opt.tracker.walking = walking_of(walking);
         gaitkin::CameraIntrinsics ci;
         if (intr == "kinect-v2") {
           ci = gaitkin::kinect_v2_ir_intrinsics();

@@ -24,6 +24,7 @@
 #include "gaitkin/io/pgm.hpp"
 #include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/kinect/ir_tracking.hpp"
+#include "gaitkin/kinect/render.hpp"
 #include "gaitkin/kinect/skeleton.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
@@ -131,14 +132,44 @@ inline std::vector<double> read_kinect_frames_csv(const std::string& path) {
   return t.column("timestamp_s");
 }
 
+/// Renders every frame of `r` into the recording folder `dir` (which must exist), in the
+/// format above at the renderer's rate, and returns the frames with their images dropped (their
+/// truth and skeletons).
+inline std::vector<RenderedKinectFrame> write_rendered_recording(KinectWalkRenderer& r,
+                                                                 const std::string& dir) {
+  const int frames = r.options().frames;
+  const double rate = r.options().rate;
+  std::vector<RenderedKinectFrame> truth;
+  std::vector<KinectSkeletonFrame> skel;
+  std::vector<double> times;
+  for (int i = 0; i < frames; ++i) {
+    RenderedKinectFrame f = r.render(i);
+    write_pgm(kinect_ir_path(dir, static_cast<std::size_t>(i)), f.ir);
+    write_pgm(kinect_depth_path(dir, static_cast<std::size_t>(i)), f.depth);
+    skel.push_back(f.skeleton);
+    times.push_back(i / rate);
+    f.ir = ImageU16();
+    f.depth = ImageU16();
+    truth.push_back(std::move(f));
+  }
+  write_kinect_frames_csv(dir + "/frames.csv", times);
+  write_kinect_skeleton_csv(dir + "/skeleton.csv", skel);
+  return truth;
+}
+
 // ---- DOMAINS.csv -------------------------------------------------------------------------
 
 /// The header of DOMAINS.csv.
 inline constexpr const char* kDomainsHeader =
+    "landmark,type,u,v,radius_px,radius_mm,lateral_mm,shape,depth_joint,in_front_of,in_front_mm";
+/// The header of DOMAINS.csv before the landmark order (its last two columns) was added; such
+/// files are read with no order.
+inline constexpr const char* kDomainsHeaderV1 =
     "landmark,type,u,v,radius_px,radius_mm,lateral_mm,shape,depth_joint";
 
 /// Writes a marker set as DOMAINS.csv: one row per landmark; type "pair" or "single"; u and v
-/// as parse_pixel_expr() reads them; shape "circle" or "lower_half".
+/// as parse_pixel_expr() reads them; shape "circle" or "lower_half"; in_front_of empty when
+/// the landmark has no order (in_front_mm then 0).
 inline void write_domains_csv(std::ostream& out, const MarkerSet& m) {
   out << kDomainsHeader << '\n';
   for (const LandmarkDomain& d : m.landmarks)
@@ -146,7 +177,8 @@ inline void write_domains_csv(std::ostream& out, const MarkerSet& m) {
         << d.v.to_string() << ',' << detail::format_number(d.radius_px) << ','
         << detail::format_number(d.radius_mm) << ',' << detail::format_number(d.lateral_mm) << ','
         << (d.shape == DomainShape::Circle ? "circle" : "lower_half") << ','
-        << to_string(d.depth_joint) << '\n';
+        << to_string(d.depth_joint) << ',' << d.in_front_of << ','
+        << detail::format_number(d.in_front_mm) << '\n';
 }
 
 /// Reads DOMAINS.csv (see write_domains_csv(); blank lines and lines starting with # are
@@ -158,6 +190,8 @@ inline MarkerSet read_domains_csv(const std::string& path) {
   MarkerSet m;
   m.name = detail::file_stem_of(path);
   bool header = false;
+  std::size_t columns = 0;
+  std::vector<std::size_t> row_lines;  // each landmark's line, for the order check
   for (const detail::Line& l : lines) {
     if (detail::trim(l.text).empty() || detail::trim(l.text).front() == '#') continue;
     const auto cells = detail::split_cells(l, ',', true, path);
@@ -165,14 +199,16 @@ inline MarkerSet read_domains_csv(const std::string& path) {
       std::string joined;
       for (std::size_t i = 0; i < cells.size(); ++i)
         joined += (i ? "," : "") + std::string(detail::trim(cells[i]));
-      if (joined != kDomainsHeader)
+      if (joined != kDomainsHeader && joined != kDomainsHeaderV1)
         detail::throw_at_line(path, l.number, std::string("expected the header ") + kDomainsHeader);
+      columns = cells.size();
       header = true;
       continue;
     }
-    if (cells.size() != 9)
-      detail::throw_at_line(path, l.number,
-                            "expected 9 cells, got " + std::to_string(cells.size()));
+    if (cells.size() != columns)
+      detail::throw_at_line(
+          path, l.number,
+          "expected " + std::to_string(columns) + " cells, got " + std::to_string(cells.size()));
     const auto cell = [&](int i) {
       return std::string(detail::trim(cells[static_cast<std::size_t>(i)]));
     };
@@ -214,9 +250,27 @@ inline MarkerSet read_domains_csv(const std::string& path) {
     else
       detail::throw_at_line(path, l.number,
                             "expected shape circle or lower_half, got '" + cell(7) + "'");
+    if (columns > 9) {
+      d.in_front_of = cell(9);
+      d.in_front_mm = num(10, "in_front_mm");
+      if (d.in_front_mm < 0 || (d.in_front_of.empty() && d.in_front_mm != 0))
+        detail::throw_at_line(path, l.number,
+                              "expected in_front_mm >= 0, and 0 when in_front_of is empty");
+    }
     m.landmarks.push_back(std::move(d));
+    row_lines.push_back(l.number);
   }
   if (m.landmarks.empty()) detail::throw_at_line(path, 1, "expected at least one landmark row");
+  for (std::size_t i = 0; i < m.landmarks.size(); ++i) {
+    const LandmarkDomain& d = m.landmarks[i];
+    if (d.in_front_of.empty()) continue;
+    bool found = false;
+    for (const LandmarkDomain& o : m.landmarks) found |= &o != &d && o.name == d.in_front_of;
+    if (!found)
+      detail::throw_at_line(
+          path, row_lines[i],
+          "in_front_of names '" + d.in_front_of + "', which is not another landmark of the file");
+  }
   return m;
 }
 
@@ -228,8 +282,9 @@ struct RecordingOptions {
   bool add_sacrum = true;  ///< add SACR from SpineBase (human sets: those with RASI and LASI)
   double sacrum_offset_mm = kThesisSacrumOffsetMm;
   SacrumEstimate sacrum = SacrumEstimate::BehindAndAbove;
-  WalkingDirection walking = WalkingDirection::TowardCamera;
-  bool gait_frame = false;  ///< output in the gait frame (R_cam_gait^T p) instead of the camera
+  /// Output in the gait frame (R_cam_gait^T p, for the tracker's `walking` direction) instead
+  /// of the camera's.
+  bool gait_frame = false;
 };
 
 /// Per-landmark result of track_recording().
@@ -271,7 +326,7 @@ inline Trial track_recording(const std::string& folder, const Camera& camera, co
                    ? static_cast<double>(n - 1) / (times.back() - times.front())
                    : 30.0;
   trial.first_frame = 0;
-  const Eigen::Matrix3d G = gait_frame_in_camera(opt.walking);
+  const Eigen::Matrix3d G = gait_frame_in_camera(opt.tracker.walking);
   std::vector<LandmarkReport> rep(L + (sacrum ? 1 : 0));
   for (std::size_t i = 0; i < L; ++i) rep[i].name = set.landmarks[i].name;
   if (sacrum) rep[L].name = "SACR";

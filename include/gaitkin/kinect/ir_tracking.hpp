@@ -180,6 +180,13 @@ struct LandmarkDomain {
   double lateral_mm = 0;  ///< centre offset toward the subject's left (negative: right), mm
   DomainShape shape = DomainShape::Circle;
   KinectJoint depth_joint = KinectJoint::SpineBase;  ///< depth for mm -> px conversions
+  /// An anatomical order (empty: none): this landmark lies at least `in_front_mm` anterior
+  /// of the landmark named here (the toe of its own side's ankle). With the subject walking
+  /// toward the sensor "anterior" is nearer (smaller depth), walking away farther
+  /// (TrackerOptions::walking). The tracker never reports the two in the other order: an
+  /// assignment that would is re-solved for the two together, else the landmark is lost.
+  std::string in_front_of;
+  double in_front_mm = 0;
 };
 
 /// A named list of landmark domains.
@@ -229,9 +236,10 @@ inline void human_side(MarkerSet& m, bool right, bool mm) {
       {"KNE", j("u", knee), j("v", knee), 15, 70, 55, DomainShape::Circle, knee},
       {"TIB", j("u", ankle), "0.5*" + j("v", ankle) + "+0.5*" + j("v", knee), 15, 90, 50,
        DomainShape::Circle, ankle},
-      {"ANK", j("u", ankle), j("v", ankle), 10, 70, 35, DomainShape::Circle, ankle},
+      {"ANK", j("u", ankle), j("v", ankle), 10, 90, 35, DomainShape::Circle, ankle},
       {"TOE", j("u", foot), j("v", foot), 15, 90, 0, DomainShape::LowerHalf, foot},
   };
+  const std::size_t first = m.landmarks.size();
   for (const Row& r : rows) {
     // gaitkin's ASIS centre: 0.7 hip + 0.3 SpineMid rows, about 80-90 mm above the hip joint
     // where the ASIS is, instead of the thesis's midway (about 150 mm above).
@@ -243,6 +251,15 @@ inline void human_side(MarkerSet& m, bool right, bool mm) {
                mm && r.shape == DomainShape::LowerHalf ? DomainShape::Circle : r.shape,
                kinect_joint_from_string(r.depth_joint));
     m.landmarks.push_back(d);
+  }
+  // gaitkin's set: the toe pair lies in front of the ankle pair (the renderer's and a real
+  // foot's: about 140 mm at foot flat, 70 mm at toe off with the foot 60 deg down), so the
+  // two are never reported the other way round when the skeleton's foot joint is off by
+  // more than their spacing (docs/kinect.md, "Larger skeleton errors").
+  if (mm) {
+    LandmarkDomain& toe = m.landmarks[first + 5];
+    toe.in_front_of = P + "ANK";
+    toe.in_front_mm = 40.0;
   }
 }
 }  // namespace detail
@@ -260,9 +277,10 @@ inline MarkerSet thesis_human_marker_set() {
 }
 
 /// gaitkin's default human set: the thesis's centres, but radii in millimetres converted by
-/// the depth of the nearest joint (ASI 80, THI 90, KNE 70, TIB 90, ANK 70, TOE 90 mm, the toe
+/// the depth of the nearest joint (ASI 80, THI 90, KNE 70, TIB 90, ANK 90, TOE 90 mm, the toe
 /// a full circle) and centres moved toward the side the marker sits on (ASI 20, THI 70,
-/// KNE 55, TIB 50, ANK 35 mm lateral). Used with prediction (TrackerOptions::predict).
+/// KNE 55, TIB 50, ANK 35 mm lateral), and each toe at least 40 mm in front of its ankle
+/// (LandmarkDomain::in_front_of). Used with prediction (TrackerOptions::predict).
 inline MarkerSet gaitkin_human_marker_set() {
   MarkerSet m;
   m.name = "human";
@@ -350,6 +368,9 @@ struct TrackerOptions {
   double max_skeleton_depth_mm = 150.0;
   double depth_offset_mm = 0.0;  ///< added to the sampled depth (e.g. the marker radius)
   Undistortion undistortion = Undistortion::Exact;
+  /// The subject's walking direction: which way "anterior" points for the landmark order
+  /// of LandmarkDomain::in_front_of (toward: nearer the sensor).
+  WalkingDirection walking = WalkingDirection::TowardCamera;
 
   /// The thesis's method: 3x3 opening, its pixel domains every frame, nearest previous
   /// position within the maximum jump, no prediction.
@@ -385,6 +406,20 @@ class IrTracker {
       detail::throw_expected("IrTracker marker set", "at least one landmark", "none");
     history_.resize(set_.landmarks.size());
     out_.resize(set_.landmarks.size());
+    for (std::size_t i = 0; i < set_.landmarks.size(); ++i) {
+      const LandmarkDomain& L = set_.landmarks[i];
+      if (L.in_front_of.empty()) continue;
+      std::size_t rear = set_.landmarks.size();
+      for (std::size_t j = 0; j < set_.landmarks.size(); ++j)
+        if (j != i && set_.landmarks[j].name == L.in_front_of) rear = j;
+      if (rear == set_.landmarks.size())
+        detail::throw_expected("IrTracker landmark " + L.name + " in_front_of",
+                               "another landmark of the set", "'" + L.in_front_of + "'");
+      if (!(L.in_front_mm >= 0))
+        detail::throw_expected("IrTracker landmark " + L.name + " in_front_mm", "a distance >= 0",
+                               detail::concat(L.in_front_mm));
+      orders_.push_back({i, rear, L.in_front_mm});
+    }
   }
 
   /// The marker set.
@@ -638,14 +673,14 @@ class IrTracker {
       for (std::size_t x = 0; x < inside_.size(); ++x) {
         if (!pair) {
           Candidate c{0, i, inside_[x], -1, {}};
-          if (!measure(d, false, c.a, -1, c.result)) continue;
+          if (!measure(d, false, c.a, -1, c.result) || !fits_order(i, c.result)) continue;
           c.cost = (c.result.uv - d.centre).norm() / d.radius + depth_cost(d, c.result);
           cands_.push_back(c);
           continue;
         }
         for (std::size_t y = x + 1; y < inside_.size(); ++y) {
           Candidate c{0, i, inside_[x], inside_[y], {}};
-          if (!measure(d, true, c.a, c.b, c.result)) continue;
+          if (!measure(d, true, c.a, c.b, c.result) || !fits_order(i, c.result)) continue;
           if (opt_.domain_test == DomainTest::Midpoint && !inside(d, c.result.uv)) continue;
           // Distance from the centre, and how far the spacing is from the expected one.
           const Blob& A = blobs_[static_cast<std::size_t>(c.a)];
@@ -671,8 +706,12 @@ class IrTracker {
       used_[static_cast<std::size_t>(c.a)] = 1;
       if (c.b >= 0) used_[static_cast<std::size_t>(c.b)] = 1;
     }
+    // Landmark orders (a toe in front of its ankle): a pair the greedy pass left in the wrong
+    // order, or with one of the two unassigned, is solved again for the two together.
+    for (const Order& o : orders_) resolve_order(o);
     // Exchanges: two landmarks whose domains both hold both choices (an ankle and the toe in
-    // front of it) swap when that lowers their summed cost; repeated until none does.
+    // front of it) swap when that lowers their summed cost and keeps the orders; repeated
+    // until none does.
     for (int round = 0; round < 4; ++round) {
       bool improved = false;
       for (std::size_t i = 0; i < domains.size(); ++i)
@@ -685,8 +724,14 @@ class IrTracker {
           if (cands_[static_cast<std::size_t>(xi)].cost +
                   cands_[static_cast<std::size_t>(xj)].cost <
               ci.cost + cj.cost - 1e-12) {
+            const int old_i = chosen_[i], old_j = chosen_[j];
             chosen_[i] = xi;
             chosen_[j] = xj;
+            if (!orders_hold(i) || !orders_hold(j)) {
+              chosen_[i] = old_i;
+              chosen_[j] = old_j;
+              continue;
+            }
             improved = true;
           }
         }
@@ -697,6 +742,112 @@ class IrTracker {
       out_[i] = cands_[static_cast<std::size_t>(chosen_[i])].result;
       out_[i].predicted = predicted;
     }
+  }
+
+  // ---- landmark orders (LandmarkDomain::in_front_of) ----
+
+  struct Order {
+    std::size_t front, rear;
+    double min_mm;
+  };
+
+  // Whether a landmark at depth `front_z` is at least `min_mm` anterior of one at `rear_z`.
+  bool in_order(double front_z, double rear_z, double min_mm) const {
+    return opt_.walking == WalkingDirection::TowardCamera ? front_z <= rear_z - min_mm
+                                                          : front_z >= rear_z + min_mm;
+  }
+
+  // The current position of landmark `i` in this frame: found in an earlier pass, or the
+  // candidate chosen in this one; null when it has none.
+  const TrackedLandmark* current(std::size_t i) const {
+    if (out_[i].seen) return &out_[i];
+    if (chosen_.size() == out_.size() && chosen_[i] >= 0)
+      return &cands_[static_cast<std::size_t>(chosen_[i])].result;
+    return nullptr;
+  }
+
+  // A candidate `t` of landmark `i` against the partners already found in an earlier pass.
+  bool fits_order(std::size_t i, const TrackedLandmark& t) const {
+    for (const Order& o : orders_) {
+      if (o.front == i && out_[o.rear].seen &&
+          !in_order(t.p_cam.z(), out_[o.rear].p_cam.z(), o.min_mm))
+        return false;
+      if (o.rear == i && out_[o.front].seen &&
+          !in_order(out_[o.front].p_cam.z(), t.p_cam.z(), o.min_mm))
+        return false;
+    }
+    return true;
+  }
+
+  // Whether every order involving landmark `i` holds for the current choices.
+  bool orders_hold(std::size_t i) const {
+    for (const Order& o : orders_) {
+      if (o.front != i && o.rear != i) continue;
+      const TrackedLandmark* f = current(o.front);
+      const TrackedLandmark* r = current(o.rear);
+      if (f && r && !in_order(f->p_cam.z(), r->p_cam.z(), o.min_mm)) return false;
+    }
+    return true;
+  }
+
+  // Chooses the two landmarks of an order together: among their candidates (blobs not taken
+  // by another landmark), the most landmarks found, then the least summed cost, in order; a
+  // landmark without a recent history is found only with its partner.
+  void resolve_order(const Order& o) {
+    if (out_[o.front].seen || out_[o.rear].seen) return;  // fits_order() filtered them
+    const int cf = chosen_[o.front], cr = chosen_[o.rear];
+    if (cf >= 0 && cr >= 0 && orders_hold(o.front)) return;
+    const auto release = [&](int k, std::uint8_t value) {
+      if (k < 0) return;
+      const Candidate& c = cands_[static_cast<std::size_t>(k)];
+      used_[static_cast<std::size_t>(c.a)] = value;
+      if (c.b >= 0) used_[static_cast<std::size_t>(c.b)] = value;
+    };
+    release(cf, 0);
+    release(cr, 0);
+    const auto free_blobs = [&](const Candidate& c) {
+      return !used_[static_cast<std::size_t>(c.a)] &&
+             (c.b < 0 || !used_[static_cast<std::size_t>(c.b)]);
+    };
+    const auto disjoint = [](const Candidate& p, const Candidate& q) {
+      return p.a != q.a && p.a != q.b && (p.b < 0 || (p.b != q.a && p.b != q.b));
+    };
+    int best_f = -1, best_r = -1, best_n = 0;
+    double best_cost = std::numeric_limits<double>::infinity();
+    // Alone, a landmark only continues its own track: a new one (no recent history) starts
+    // only beside its partner, in order, so that a foot joint off by more than the toe-ankle
+    // spacing cannot start the toe's track on the ankle's markers.
+    const bool f_alone = reference_position(history_[o.front]).allFinite();
+    const bool r_alone = reference_position(history_[o.rear]).allFinite();
+    const auto consider = [&](int f, int r, double cost) {
+      const int count = (f >= 0) + (r >= 0);
+      if (count == 1 && !(f >= 0 ? f_alone : r_alone)) return;
+      if (count > best_n || (count == best_n && cost < best_cost)) {
+        best_f = f;
+        best_r = r;
+        best_n = count;
+        best_cost = cost;
+      }
+    };
+    for (std::size_t k = 0; k < cands_.size(); ++k) {
+      const Candidate& p = cands_[k];
+      if (!free_blobs(p)) continue;
+      if (p.landmark == o.front) {
+        consider(static_cast<int>(k), -1, p.cost);
+        for (std::size_t m = 0; m < cands_.size(); ++m) {
+          const Candidate& q = cands_[m];
+          if (q.landmark != o.rear || !free_blobs(q) || !disjoint(p, q)) continue;
+          if (in_order(p.result.p_cam.z(), q.result.p_cam.z(), o.min_mm))
+            consider(static_cast<int>(k), static_cast<int>(m), p.cost + q.cost);
+        }
+      } else if (p.landmark == o.rear) {
+        consider(-1, static_cast<int>(k), p.cost);
+      }
+    }
+    chosen_[o.front] = best_f;
+    chosen_[o.rear] = best_r;
+    release(best_f, 1);
+    release(best_r, 1);
   }
 
   // The candidate of landmark `i` made of the same blobs as `c`, or -1.
@@ -722,6 +873,7 @@ class IrTracker {
   std::vector<int> inside_;
   std::vector<std::uint8_t> used_;
   std::vector<int> chosen_;
+  std::vector<Order> orders_;
   ImageF norm_;
   Mask mask_, tmp_;
   const ImageU16* depth_ = nullptr;  // the frame being tracked

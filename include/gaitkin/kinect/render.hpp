@@ -1,13 +1,19 @@
-// A synthetic Kinect v2 renderer for tests, benchmarks and demos: a subject walking toward
-// the sensor (2.6 m to 1.7 m, the thesis's set-up) with two 12.7 mm markers 50 mm apart
-// around each front Plug-in-Gait landmark, rendered through the camera model (with its
-// distortion) into 512 x 424 IR frames (bloomed bright disks, textured background, noise) and
-// depth frames (body surface as capsules, a skin patch under each landmark, invalid zero depth
-// on the markers, noise growing with distance), plus a 25-joint skeleton with a chosen joint
-// error. write_recording() writes the recording format of docs/kinect.md.
-//
-// Ground truth: a landmark is the skin point between its two markers (the depth a
-// time-of-flight sensor sees there); the markers' centres sit one marker radius in front.
+/// @file kinect/render.hpp
+/// Synthetic Kinect v2 recordings with their ground truth, for validating the IR tracker and
+/// the thesis's pipeline without a sensor (tests, benchmarks, examples/kinect_render and the
+/// demo): a subject walking toward the sensor (by default 2.6 m to 1.7 m, the thesis's
+/// set-up) with two 12.7 mm markers 50 mm apart around each front Plug-in-Gait landmark,
+/// rendered through the camera model (with its distortion) into 512 x 424 IR frames (bloomed
+/// bright disks, textured background, noise) and depth frames (the body as capsules, a skin
+/// patch under each landmark, invalid zero depth on the markers, noise growing with distance),
+/// plus a 25-joint skeleton with a chosen joint error. io::write_rendered_recording() writes
+/// the recording format of docs/kinect.md; kinect_walk_truth() and kinect_walk_subject() give
+/// the truth as markers and the subject's measurements.
+///
+/// Ground truth: a landmark is the skin point between its two markers (the depth a
+/// time-of-flight sensor sees there); the markers' centres sit one marker radius in front.
+/// Rendered data is not a real Kinect: no flying pixels, grazing angles, or occlusion by the
+/// other leg (docs/kinect.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,50 +21,60 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "gaitkin/io/kinect_recording.hpp"
-#include "gaitkin/io/pgm.hpp"
 #include "gaitkin/kinect/camera.hpp"
 #include "gaitkin/kinect/image.hpp"
 #include "gaitkin/kinect/skeleton.hpp"
+#include "gaitkin/subject.hpp"
+#include "gaitkin/trial.hpp"
 
-namespace gaitkin_test {
+namespace gaitkin {
 
-struct RenderOptions {
-  int frames = 30;
-  double rate = 30.0;
-  double start_mm = 2600, end_mm = 1700;  // pelvis distance from the sensor
-  double camera_height_mm = 750;
+/// What KinectWalkRenderer renders: the walk, the sensor's noise, the skeleton's error and an
+/// occlusion.
+struct KinectWalkOptions {
+  int frames = 30;                        ///< frames over which the pelvis covers the distance
+  double rate = 30.0;                     ///< frames per second (the Kinect v2's 30)
+  double start_mm = 2600, end_mm = 1700;  ///< pelvis distance from the sensor, first and last
+  double stride_s = 1.1;                  ///< duration of one gait cycle
+  double camera_height_mm = 750;          ///< sensor above the floor
   double marker_diameter_mm = 12.7;
-  double pair_spacing_mm = 50;
-  double bloom_px = 0.6;          // added to the projected marker radius
-  double skeleton_error_mm = 20;  // Gaussian, per axis, per joint, per frame
-  double ir_noise = 0.015;        // normalised
-  unsigned seed = 1;
-  // Occlusion: landmark `occluded` has no visible markers in frames [occl_from, occl_to).
+  double pair_spacing_mm = 50;    ///< centre distance of a landmark's two markers
+  double bloom_px = 0.6;          ///< added to the projected marker radius
+  double skeleton_error_mm = 20;  ///< Gaussian, per axis, per joint, per frame
+  double ir_noise = 0.015;        ///< Gaussian, of the normalised IR
+  unsigned seed = 1;              ///< of every random draw (noise, skeleton error)
+  /// Occlusion: landmark `occluded` has no visible markers in frames [occl_from, occl_to).
   std::string occluded = "LANK";
   int occl_from = -1, occl_to = -1;
-  bool occlude_one = false;  // hide only the first marker of the pair (the landmark is unseen)
+  bool occlude_one = false;  ///< hide only the first marker of the pair (the landmark is unseen)
 };
 
-// The twelve front landmarks in the order of gaitkin's human marker set.
-inline const std::array<const char*, 12> kLandmarks = {
+/// The twelve front landmarks, in the order of gaitkin's human marker set.
+inline const std::array<const char*, 12> kKinectWalkLandmarks = {
     "RASI", "RTHI", "RKNE", "RTIB", "RANK", "RTOE", "LASI", "LTHI", "LKNE", "LTIB", "LANK", "LTOE"};
 
-struct RenderedFrame {
-  gaitkin::ImageU16 ir, depth;
-  gaitkin::KinectSkeletonFrame skeleton;
-  std::array<Eigen::Vector3d, 12> landmark;  // truth, camera frame, mm
-  std::array<bool, 12> visible{};
-  std::array<Eigen::Vector3d, 12> marker_a, marker_b;  // marker centres
+/// One rendered frame and its truth (camera frame, mm).
+struct RenderedKinectFrame {
+  ImageU16 ir, depth;
+  KinectSkeletonFrame skeleton;              ///< with the options' joint error
+  std::array<Eigen::Vector3d, 12> landmark;  ///< truth: the skin point between the two markers
+  std::array<bool, 12> visible{};            ///< false while occluded
+  std::array<Eigen::Vector3d, 12> marker_a, marker_b;  ///< marker centres
+  /// The sacrum the tracker's estimate from SpineBase assumes (kThesisSacrumOffsetMm behind
+  /// and above the true SpineBase): its tracked error is the skeleton's.
+  Eigen::Vector3d sacrum;
 };
 
-class KinectRenderer {
+/// Renders a subject walking toward the sensor (see the file comment).
+class KinectWalkRenderer {
  public:
-  KinectRenderer(const gaitkin::Camera& cam, RenderOptions o) : cam_(cam), o_(o), rng_(o.seed) {
+  /// A renderer for `cam` (its distortion included) with the options `o`.
+  KinectWalkRenderer(const Camera& cam, KinectWalkOptions o) : cam_(cam), o_(o), rng_(o.seed) {
     const auto& K = cam_.intrinsics();
     rays_.resize(static_cast<std::size_t>(K.width) * K.height);
     for (int v = 0; v < K.height; ++v)
@@ -66,33 +82,39 @@ class KinectRenderer {
         Eigen::Vector2d xy = cam_.undistort(Eigen::Vector2d(u, v));
         if (!xy.allFinite()) {
           // Beyond the fold-over: any ray outward will do for rendering the background.
-          xy = gaitkin::normalized_from_pixel(K, Eigen::Vector2d(u, v));
+          xy = normalized_from_pixel(K, Eigen::Vector2d(u, v));
         }
         rays_[static_cast<std::size_t>(v) * K.width + u] = Eigen::Vector3d(xy.x(), xy.y(), 1.0);
       }
   }
 
-  // Gait-frame point (x forward toward the sensor, y left, z up; floor at z = 0) to camera.
+  /// The options.
+  const KinectWalkOptions& options() const noexcept { return o_; }
+
+  /// Gait-frame point (x forward toward the sensor, y left, z up; floor at z = 0, the pelvis's
+  /// start at x = 0) to the camera frame.
   Eigen::Vector3d to_camera(const Eigen::Vector3d& g) const {
     const Eigen::Vector3d cam_pos(o_.start_mm, 0.0, o_.camera_height_mm);
-    return gaitkin::gait_frame_in_camera() * (g - cam_pos);
+    return gait_frame_in_camera() * (g - cam_pos);
   }
 
-  RenderedFrame render(int i) {
+  /// Renders frame `i` (0 <= i < frames); the noise follows the calls, so render frames in
+  /// order for a reproducible recording.
+  RenderedKinectFrame render(int i) {
     const auto& K = cam_.intrinsics();
-    RenderedFrame f;
+    RenderedKinectFrame f;
     const double t = i / o_.rate;
-    const double T = 1.1;
+    const double T = o_.stride_s;
     const double progress = o_.frames > 1 ? double(i) / (o_.frames - 1) : 0.0;
     const double xp = (o_.start_mm - o_.end_mm) * progress;
-    const double phase = 2 * M_PI * t / T;
+    const double phase = 2 * kPi * t / T;
     const double zp = 950 + 10 * std::sin(2 * phase);
     // Per side (0 right, 1 left): hip, knee, ankle, foot direction in the gait frame.
     struct Leg {
       Eigen::Vector3d hip, knee, ankle, foot_dir, thigh, shank;
     } leg[2];
     for (int s = 0; s < 2; ++s) {
-      const double ph = phase + (s ? M_PI : 0.0);
+      const double ph = phase + (s ? kPi : 0.0);
       const double th = rad(10 + 25 * std::sin(ph));
       const double tk = rad(5 + 27.5 * (1 - std::cos(ph + 0.5)));
       const double ta = rad(5 * std::sin(ph + 1));
@@ -144,9 +166,9 @@ class KinectRenderer {
       caps.push_back({C(leg[s].ankle), C(leg[s].ankle + 170 * leg[s].foot_dir), 35});
     }
     // Depth and IR base images.
-    f.ir = gaitkin::ImageU16(K.width, K.height);
-    f.depth = gaitkin::ImageU16(K.width, K.height);
-    gaitkin::ImageF irf(K.width, K.height);
+    f.ir = ImageU16(K.width, K.height);
+    f.depth = ImageU16(K.width, K.height);
+    ImageF irf(K.width, K.height);
     std::vector<double> zbuf(rays_.size());
     std::normal_distribution<double> gauss(0.0, 1.0);
     for (int v = 0; v < K.height; ++v)
@@ -171,10 +193,11 @@ class KinectRenderer {
     for (int l = 0; l < 12; ++l) {
       const Eigen::Vector3d p = C(lm_g[l]);
       f.landmark[l] = p;
-      const bool occluded = kLandmarks[l] == o_.occluded && i >= o_.occl_from && i < o_.occl_to;
+      const bool occluded =
+          kKinectWalkLandmarks[l] == o_.occluded && i >= o_.occl_from && i < o_.occl_to;
       f.visible[l] = !occluded;
       // The pair direction in camera coordinates, perpendicular to the viewing ray.
-      Eigen::Vector3d t = gaitkin::gait_frame_in_camera() * dir_g[l];
+      Eigen::Vector3d t = gait_frame_in_camera() * dir_g[l];
       const Eigen::Vector3d ray = p.normalized();
       t = (t - ray * ray.dot(t)).normalized();
       f.marker_a[l] = p + 0.5 * o_.pair_spacing_mm * t - R * ray;
@@ -202,15 +225,17 @@ class KinectRenderer {
       }
     // Skeleton.
     f.skeleton.timestamp_s = t;
-    f.skeleton.state.fill(gaitkin::TrackingState::Tracked);
-    using J = gaitkin::KinectJoint;
+    f.skeleton.state.fill(TrackingState::Tracked);
+    using J = KinectJoint;
     const auto set = [&](J j, const Eigen::Vector3d& g) {
       Eigen::Vector3d p = C(g);
       for (int a = 0; a < 3; ++a) p[a] += o_.skeleton_error_mm * gauss(rng_);
       f.skeleton.position(j) = p;
       f.skeleton.pixel(j) = cam_.project(p);
     };
-    set(J::SpineBase, Eigen::Vector3d(xp - 10, 0, zp + 40));
+    const Eigen::Vector3d spine_base(xp - 10, 0, zp + 40);
+    f.sacrum = C(spine_base + Eigen::Vector3d(-kThesisSacrumOffsetMm, 0, kThesisSacrumOffsetMm));
+    set(J::SpineBase, spine_base);
     set(J::SpineMid, Eigen::Vector3d(xp - 20, 0, zp + 300));
     set(J::SpineShoulder, Eigen::Vector3d(xp - 20, 0, zp + 520));
     set(J::Neck, Eigen::Vector3d(xp - 20, 0, zp + 580));
@@ -233,7 +258,8 @@ class KinectRenderer {
   }
 
  private:
-  static double rad(double d) { return d * M_PI / 180.0; }
+  static constexpr double kPi = 3.14159265358979323846;
+  static double rad(double d) { return d * kPi / 180.0; }
 
   // Distance along the ray (which has z = 1, so the parameter is Z) to a capsule; -1 if none.
   static double ray_capsule(const Eigen::Vector3d& rd, const Eigen::Vector3d& pa,
@@ -273,7 +299,7 @@ class KinectRenderer {
       }
   }
 
-  void paint_marker(gaitkin::ImageF& ir, std::vector<double>& zbuf, const Eigen::Vector3d& m,
+  void paint_marker(ImageF& ir, std::vector<double>& zbuf, const Eigen::Vector3d& m,
                     double R) const {
     const auto& K = cam_.intrinsics();
     const Eigen::Vector2d c = pixel(m);
@@ -296,33 +322,52 @@ class KinectRenderer {
       }
   }
 
-  gaitkin::Camera cam_;
-  RenderOptions o_;
+  Camera cam_;
+  KinectWalkOptions o_;
   std::mt19937 rng_;
   std::vector<Eigen::Vector3d> rays_;
 };
 
-// Renders `frames` frames into the recording folder `dir` (which must exist) in the format of
-// docs/kinect.md, and returns them (images dropped) for their ground truth.
-inline std::vector<RenderedFrame> write_recording(KinectRenderer& r, int frames,
-                                                  const std::string& dir, double rate = 30.0) {
-  std::vector<RenderedFrame> truth;
-  std::vector<gaitkin::KinectSkeletonFrame> skel;
-  std::vector<double> times;
-  for (int i = 0; i < frames; ++i) {
-    RenderedFrame f = r.render(i);
-    gaitkin::io::write_pgm(gaitkin::io::kinect_ir_path(dir, static_cast<std::size_t>(i)), f.ir);
-    gaitkin::io::write_pgm(gaitkin::io::kinect_depth_path(dir, static_cast<std::size_t>(i)),
-                           f.depth);
-    skel.push_back(f.skeleton);
-    times.push_back(i / rate);
-    f.ir = gaitkin::ImageU16();
-    f.depth = gaitkin::ImageU16();
-    truth.push_back(std::move(f));
+/// The truth of rendered frames as a trial at `rate`: the twelve landmarks and SACR (the
+/// sacrum of RenderedKinectFrame), NaN while occluded, in mm in the camera frame, or in the
+/// gait frame (R_cam_gait^T p, as `gaitkin kinect --frame gait` writes) when `gait_frame`.
+inline Trial kinect_walk_truth(const std::vector<RenderedKinectFrame>& frames, double rate,
+                               bool gait_frame = false) {
+  Trial t;
+  const std::size_t n = frames.size();
+  for (const char* name : kKinectWalkLandmarks) t.add_point(name, PointKind::Marker, n);
+  t.add_point("SACR", PointKind::Marker, n);
+  t.rate = rate;
+  t.first_frame = 0;
+  const Eigen::Matrix3d G = gait_frame_in_camera();
+  const auto out = [&](const Eigen::Vector3d& p) {
+    return gait_frame ? Eigen::Vector3d(G.transpose() * p) : p;
+  };
+  for (std::size_t f = 0; f < n; ++f) {
+    for (std::size_t l = 0; l < kKinectWalkLandmarks.size(); ++l)
+      t.point(f, l) = frames[f].visible[l]
+                          ? out(frames[f].landmark[l])
+                          : Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+    t.point(f, kKinectWalkLandmarks.size()) = out(frames[f].sacrum);
   }
-  gaitkin::io::write_kinect_frames_csv(dir + "/frames.csv", times);
-  gaitkin::io::write_kinect_skeleton_csv(dir + "/skeleton.csv", skel);
-  return truth;
+  return t;
 }
 
-}  // namespace gaitkin_test
+/// The rendered subject's Plug-in-Gait measurements (mm): leg length 910 (ASIS 1040 mm above
+/// the floor at mid-stance, malleolus 130), inter-ASIS 240, knee width 110 and ankle width 70
+/// (the KNE and ANK landmarks sit 55 and 35 mm lateral of the joint centres), marker diameter
+/// 0 (the landmarks are skin points, not marker centres), body mass 70 kg, height 1750.
+inline SubjectMeasurements kinect_walk_subject() {
+  SubjectMeasurements m;
+  namespace M = measurement;
+  for (const char* k : {M::kLeftLegLength, M::kRightLegLength}) m.set(k, 910.0);
+  for (const char* k : {M::kLeftKneeWidth, M::kRightKneeWidth}) m.set(k, 110.0);
+  for (const char* k : {M::kLeftAnkleWidth, M::kRightAnkleWidth}) m.set(k, 70.0);
+  m.set(M::kInterAsisDistance, 240.0);
+  m.set(M::kMarkerDiameter, 0.0);
+  m.set(M::kBodymass, 70.0);
+  m.set(M::kHeight, 1750.0);
+  return m;
+}
+
+}  // namespace gaitkin
