@@ -19,3 +19,9 @@ gaitkin_add_benchmark(bench_signals bench_signals.cpp)
 if(GAITKIN_HAVE_CERES)
   gaitkin_add_benchmark(bench_gom bench_gom.cpp LIBS gaitkin::gom gaitkin::io)
 endif()
+
+# Accuracy, not speed: the table of docs/kinect.md ("Larger skeleton errors"), the IR tracker
+# over seeds and skeleton errors on rendered walks (about 90 s for 24 seeds at three levels).
+add_executable(kinect_tracking_sweep kinect_tracking_sweep.cpp)
+target_link_libraries(kinect_tracking_sweep PRIVATE gaitkin::core)
+gaitkin_project_options(kinect_tracking_sweep)

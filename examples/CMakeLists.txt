@@ -44,7 +44,3 @@ if(GAITKIN_BUILD_TESTS)
   set_tests_properties(example_kinect_render_keeps PROPERTIES WILL_FAIL TRUE
                        FIXTURES_REQUIRED kinect_render_dir)
 endif()
-# The table of docs/kinect.md ("Larger skeleton errors"); not a test (a minute of rendering).
-add_executable(kinect_tracking_sweep kinect_tracking_sweep.cpp)
-target_link_libraries(kinect_tracking_sweep PRIVATE gaitkin::core)
-gaitkin_project_options(kinect_tracking_sweep)

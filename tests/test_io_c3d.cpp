@@ -20,6 +20,7 @@
 
 #include "gaitkin/io/c3d.hpp"
 #include "gaitkin/io/csv.hpp"
+#include "gaitkin/io/force_plates.hpp"
 #include "gaitkin/io/trc.hpp"
 
 using gaitkin::FormatError;
@@ -475,6 +476,70 @@ TEST_CASE("Movement_trial.c3d: Vicon Nexus 2.6 Plug-in-Gait trial", "[c3d][vicon
   CHECK(t.events.empty());  // EVENT:USED is 0 in this file
 }
 
+TEST_CASE("read options: without the analog samples, without the model outputs", "[c3d][vicon]") {
+  // What a pipeline that computes its own outputs from the markers reads (gaitkin batch): the
+  // same markers, sample for sample, and the same frames, events and parameters.
+  const std::string path = data_path("vicon-pig/Movement_trial.c3d");
+  const Trial full = read_c3d(path);
+  gaitkin::io::C3dReadOptions o;
+  o.model_outputs = false;
+  o.analog = false;
+  const Trial lean = read_c3d(path, o);
+  std::size_t markers = 0;
+  for (PointKind k : full.kinds) markers += k == PointKind::Marker;
+  REQUIRE(markers > 0);
+  REQUIRE(markers < full.point_count());  // the file stores model outputs
+  REQUIRE(lean.point_count() == markers);
+  CHECK(lean.frame_count() == full.frame_count());
+  CHECK(lean.rate == full.rate);
+  CHECK(lean.first_frame == full.first_frame);
+  CHECK(lean.events.size() == full.events.size());
+  CHECK(lean.parameters.groups.size() == full.parameters.groups.size());
+  CHECK(lean.warnings == full.warnings);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < full.point_count(); ++i) {
+    if (full.kinds[i] != PointKind::Marker) continue;
+    INFO(full.labels[i]);
+    REQUIRE(lean.labels[j] == full.labels[i]);
+    CHECK(lean.descriptions[j] == full.descriptions[i]);
+    CHECK(lean.kinds[j] == PointKind::Marker);
+    for (std::size_t f = 0; f < full.frame_count(); ++f) {
+      const Eigen::Vector3d a = full.point(f, i), b = lean.point(f, j);
+      if (!(a.array().isNaN().any() ? b.array().isNaN().all() : a == b)) {
+        CHECK(a == b);
+        break;
+      }
+    }
+    ++j;
+  }
+  // The model outputs are gone: no listed kind is left, and their names are not found.
+  CHECK(gaitkin::io::point_group_list(lean, "ANGLES").empty());
+  CHECK_FALSE(lean.find("LHipAngles").has_value());
+  // The analog channels keep their description, without samples; the plates cannot be read.
+  CHECK(lean.analog.labels == full.analog.labels);
+  CHECK(lean.analog.units == full.analog.units);
+  CHECK(lean.analog.rate == full.analog.rate);
+  CHECK(lean.analog.samples.size() == 0);
+  CHECK_THROWS_AS(gaitkin::io::read_force_plates(lean), gaitkin::Error);
+  // Each option alone; from memory as from the file.
+  gaitkin::io::C3dReadOptions only_outputs;
+  only_outputs.model_outputs = false;
+  const Trial no_outputs = read_c3d(path, only_outputs);
+  CHECK(no_outputs.point_count() == markers);
+  CHECK(no_outputs.analog.samples == full.analog.samples);
+  gaitkin::io::C3dReadOptions only_analog;
+  only_analog.analog = false;
+  const Trial no_analog = read_c3d(path, only_analog);
+  CHECK(no_analog.point_count() == full.point_count());
+  CHECK(no_analog.analog.samples.size() == 0);
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                        std::istreambuf_iterator<char>());
+  const Trial from_memory = read_c3d_bytes(bytes.data(), bytes.size(), path, o);
+  CHECK(from_memory.labels == lean.labels);
+  CHECK(from_memory.positions.size() == lean.positions.size());
+}
+
 TEST_CASE("sample_03: EVENT groups of Vicon Workstation trials", "[c3d][events]") {
   const Trial nz = read_c3d(data_path("c3d-formats/sample_03/gait-pig-nz.c3d"));
   CHECK(nz.rate == 120.0);  // PROVENANCE.md: 120 Hz, 301 frames
@@ -634,6 +699,38 @@ TEST_CASE("hand-made file: POINT:UNITS m scales markers, never the listed model 
   CHECK(t.point(0, 0) == Eigen::Vector3d(1500, 2000, -250));
   CHECK(t.point(0, 1) == Eigen::Vector3d(10, 20, 30));
   CHECK(t.point(0, 2) == Eigen::Vector3d(0.5, 0.25, 0.125));
+  // Without the model outputs: the marker alone, at the same place.
+  gaitkin::io::C3dReadOptions o;
+  o.model_outputs = false;
+  const Trial m = read_c3d_bytes(h.b.data(), h.b.size(), "hand.c3d", o);
+  CHECK(m.labels == std::vector<std::string>{"Sub:M1"});
+  CHECK(m.kinds == std::vector<PointKind>{PointKind::Marker});
+  CHECK(m.frame_count() == 1);
+  CHECK(m.point(0, 0) == Eigen::Vector3d(1500, 2000, -250));
+}
+
+TEST_CASE("hand-made file: model outputs only, read without them, keep their frames",
+          "[c3d][hand]") {
+  HandC3d h(84);
+  h.begin_parameters();
+  h.group(1, "POINT");
+  h.param_i16(1, "USED", {2});
+  h.param_f(1, "SCALE", {-1.0f});
+  h.param_f(1, "RATE", {100.0f});
+  h.param_str(1, "LABELS", {"LHipAngles", "LHipPower"}, 10);
+  h.param_str(1, "ANGLES", {"LHipAngles"}, 10);
+  h.param_str(1, "POWERS", {"LHipPower"}, 9);
+  h.end_parameters();
+  h.header(2, 0, 1, 3, -1.0f, 0, 100.0f);
+  for (int f = 0; f < 3; ++f)
+    for (float v : {1.0f, 2.0f, 3.0f, 0.0f, 4.0f, 5.0f, 6.0f, 0.0f}) h.putf(v + f);
+  gaitkin::io::C3dReadOptions o;
+  o.model_outputs = false;
+  const Trial t = read_c3d_bytes(h.b.data(), h.b.size(), "hand.c3d", o);
+  CHECK(t.point_count() == 0);
+  CHECK(t.frame_count() == 3);
+  CHECK(t.positions.empty());
+  CHECK(read_bytes(h.b).point(2, 1) == Eigen::Vector3d(6, 7, 8));
 }
 
 TEST_CASE("hand-made file: float residual words decide validity by their sign", "[c3d][hand]") {

@@ -429,37 +429,34 @@ TEST_CASE("tracking a synthetic walk: gaitkin's default against the thesis's met
   CHECK(w.mean() == Approx(g.mean()).epsilon(1e-9));
 }
 
+#ifndef GAITKIN_SANITIZE_BUILD
+// Release only (scripts/test.sh's heavy end-to-end tests): the landmark order's code runs under
+// the sanitizers in the tests above, on every frame of their walks.
 TEST_CASE("larger skeleton errors: the toe never takes the ankle's markers", "[ir][tracking]") {
   // With 30-40 mm of skeleton error the foot joint can sit behind the ankle; before the toe
   // was ordered in front of the ankle (LandmarkDomain::in_front_of), these seeds started the
   // toe's track on the ankle's markers in the first frame and kept it (30 mm, seed 1: 82 %
-  // tracked, 51 swapped landmark-frames; 40 mm, seed 4: 88 %, 18; seed 7: both sides), and with the
-  // 70 mm ankle domain 40 mm seed 20 tracked 94.7 %. The issue's acceptance for each: at least 95 %
-  // of the visible landmark-frames, no swap, mean within 3 mm, NaN while occluded. The sanitizer
-  // build renders 12 frames of two of them, where the first frames weigh too much for the
-  // rate; docs/kinect.md has the table over 24 seeds per level.
+  // tracked, 51 swapped landmark-frames; 40 mm, seed 4: 88 %, 18; seed 7: both sides), and
+  // with the 70 mm ankle domain 40 mm seed 20 tracked 94.7 %. The issue's acceptance for each:
+  // at least 95 % of the visible landmark-frames, no swap, mean within 3 mm, NaN while
+  // occluded; docs/kinect.md has the table over 24 seeds per level.
   struct Case {
     double error_mm;
     unsigned seed;
   };
-#ifdef GAITKIN_SANITIZE_BUILD
-  const std::vector<Case> cases = {{30, 1}, {40, 4}};
-#else
   const std::vector<Case> cases = {{30, 1}, {40, 4}, {40, 7}, {40, 20}};
-#endif
   for (const Case& c : cases) {
     gaitkin::KinectWalkOptions ro;
-    ro.frames = kFrames;
+    ro.frames = 30;
     ro.seed = c.seed;
     ro.skeleton_error_mm = c.error_mm;
     ro.occl_from = 8;
     ro.occl_to = 11;
-    const auto walk = render_walk(ro, kFrames);
+    const auto walk = render_walk(ro, ro.frames);
     const Figures g = run(gaitkin::gaitkin_human_marker_set(), {}, walk);
     INFO(c.error_mm << " mm, seed " << c.seed << ": tracked " << g.tracked << "/" << g.visible
                     << ", mean " << g.mean() << " mm, swaps " << g.swaps);
-    if (kFrames == 30) CHECK(g.rate() >= 0.95);
-    CHECK(g.tracked > 0);
+    CHECK(g.rate() >= 0.95);
     CHECK(g.mean() <= 3.0);
     CHECK(g.swaps == 0);
     CHECK(g.false_positive == 0);
@@ -468,14 +465,15 @@ TEST_CASE("larger skeleton errors: the toe never takes the ankle's markers", "[i
     // The order follows the walking direction: told wrongly that the subject walks away,
     // the tracker must put each toe behind its ankle, and the two swap labels (which is why
     // `gaitkin kinect --walking` has to be right).
-    if (c.seed == cases.front().seed && c.error_mm == cases.front().error_mm) {
+    if (&c == &cases.front()) {
       gaitkin::TrackerOptions away;
       away.walking = gaitkin::WalkingDirection::AwayFromCamera;
       const Figures a = run(gaitkin::gaitkin_human_marker_set(), away, walk);
-      CHECK(a.swaps >= 2 * (kFrames - 4));
+      CHECK(a.swaps >= 2 * (ro.frames - 4));
     }
   }
 }
+#endif
 
 TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command line",
           "[ir][tracking][cli]") {

@@ -113,12 +113,15 @@ CREATE INDEX IF NOT EXISTS scores_trial ON scores (trial_id);
 // ---- the database ------------------------------------------------------------------------------
 
 // Opens `path` for writing: WAL journal (a kill at any moment leaves the committed trials and
-// nothing else), foreign keys on, the schema created or its version checked.
+// nothing else), foreign-key checks off (the writer deletes a trial's rows itself), the schema
+// created or its version checked. A new database gets 32 KiB pages: a trial's 5,454 cycle rows
+// are then about 10 page writes instead of 75 (docs/performance.md, "Batch processing"); an
+// existing one keeps its page size. The WAL is checkpointed every 64 MiB.
 std::unique_ptr<SqliteDatabase> open_results(const std::string& path) {
   auto db = std::make_unique<SqliteDatabase>(path, true);
   db->exec(
-      "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = OFF; "
-      "PRAGMA cache_size = -65536; PRAGMA wal_autocheckpoint = 16384;");
+      "PRAGMA page_size = 32768; PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; "
+      "PRAGMA foreign_keys = OFF; PRAGMA cache_size = -65536; PRAGMA wal_autocheckpoint = 2048;");
   db->exec("BEGIN IMMEDIATE");
   db->exec(kSchema);
   SqliteStatement get = db->prepare("SELECT value FROM meta WHERE key = 'schema_version'");
@@ -205,6 +208,22 @@ struct Fnv1a {
     }
     for (; i < n; ++i) h = (h ^ b[i]) * kPrime;
   }
+  // Bulk content (a trial's 2 MB): four FNV-1a lanes over interleaved 8-byte words (word k
+  // to lane k mod 4), folded into the hash in lane order, then the tail as add() takes it.
+  // The lanes do not wait on each other's multiply: about three times faster than one lane.
+  void add_bulk(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    std::uint64_t lane[4] = {h, h ^ 1, h ^ 2, h ^ 3};
+    std::size_t i = 0;
+    for (; i + 32 <= n; i += 32)
+      for (std::size_t k = 0; k < 4; ++k) {
+        std::uint64_t w = 0;
+        for (int j = 7; j >= 0; --j) w = (w << 8) | b[i + 8 * k + static_cast<std::size_t>(j)];
+        lane[k] = (lane[k] ^ w) * kPrime;
+      }
+    for (std::uint64_t l : lane) h = (h ^ l) * kPrime;
+    add(b + i, n - i);
+  }
   void add(const std::string& s) {
     add(s.data(), s.size());
     const char zero = 0;
@@ -217,16 +236,20 @@ struct Fnv1a {
   }
 };
 
-// The hash of the trial's, the subject file's and the static trial's contents.
-std::string content_hash(const ManifestRow& r) {
+// The hash of the trial's, the subject file's and the static trial's contents; the trial's
+// bytes are left in `trial_bytes` for the pipeline, which parses them instead of reading the
+// file a second time.
+std::string content_hash(const ManifestRow& r, std::vector<std::uint8_t>& trial_bytes) {
   Fnv1a f;
+  std::vector<std::uint8_t> other;
   for (const std::string* p : {&r.trial, &r.subject, &r.static_path}) {
     if (p->empty()) {
       f.add(std::string("-"));
       continue;
     }
-    const std::vector<std::uint8_t> bytes = io::detail::read_file_bytes(*p);
-    f.add(bytes.data(), bytes.size());
+    std::vector<std::uint8_t>& bytes = p == &r.trial ? trial_bytes : other;
+    io::detail::read_file_bytes(*p, bytes);
+    f.add_bulk(bytes.data(), bytes.size());
     f.add(std::to_string(bytes.size()));
   }
   return f.hex();
@@ -294,8 +317,20 @@ std::vector<std::size_t> cycle_columns(const Table& t) {
   return out;
 }
 
-void run_pipeline(const BatchOptions& o, TrialResult& r) {
-  Trial trial = read_input(r.row.trial, true);
+// The trial from the bytes content_hash() read: a C3D without its analog samples unless
+// kinetics need them, and without the model outputs a Nexus file stores (the batch computes
+// its own): about a third of Movement_trial's samples (docs/performance.md, "Batch").
+Trial read_batch_trial(const BatchOptions& o, const std::string& path,
+                       const std::vector<std::uint8_t>& bytes) {
+  if (io::format_from_path(path) != io::TrialFormat::C3d) return read_input(path, true);
+  io::C3dReadOptions ro;
+  ro.analog = o.kinetics;
+  ro.model_outputs = false;
+  return io::read_c3d_bytes(bytes.data(), bytes.size(), path, ro);
+}
+
+void run_pipeline(const BatchOptions& o, TrialResult& r, const std::vector<std::uint8_t>& bytes) {
+  Trial trial = read_batch_trial(o, r.row.trial, bytes);
   r.warnings = trial.warnings;
   r.frames = trial.frame_count();
   r.rate = trial.rate;
@@ -305,31 +340,13 @@ void run_pipeline(const BatchOptions& o, TrialResult& r) {
   steps.cutoff_hz = o.cutoff_hz;
   steps.order = o.order;
   process_markers(trial, steps, nullptr);
-  AnglesOptions a;
-  a.trial = r.row.trial;
-  a.subject = r.row.subject;
-  a.static_path = r.row.static_path;
-  const PigModel model(angles_subject(a, trial, true).measurements);
-  PigTrialOptions po;
+  PigOfTrialOptions po;
+  po.subject = r.row.subject;
+  po.static_path = r.row.static_path;
+  po.up = o.up;
   po.body = o.body == "full" ? PigBody::Full : PigBody::Lower;
-  po.subject_prefix = marker_prefix(a, trial);
-  po.up = stated_up(o.up);
-  po.keep_frames = o.kinetics;
-  PigTrialResult pig = pig_run_trial(model, trial, po);
-  if (o.kinetics) {
-    const std::vector<ForcePlate> plates = io::read_force_plates(trial);
-    if (!plates.empty()) {
-      PigKineticsOptions ko;
-      ko.trial = po;
-      const PigKineticsResult k = pig_run_kinetics(model, trial, plates, ko, &pig);
-      for (std::size_t c = 2; c < k.table.column_count(); ++c) {
-        pig.table.names.push_back(k.table.names[c]);
-        pig.table.columns.push_back(k.table.columns[c]);
-      }
-    } else {
-      r.warnings.push_back("--kinetics: the trial has no force plates; kinematics only");
-    }
-  }
+  po.kinetics = o.kinetics;
+  PigTrialResult pig = pig_of_trial(r.row.trial, trial, po, &r.warnings);
   // Events as `gaitkin cycles` takes them: stored, else detected from the markers.
   EventDetectionOptions detection;
   detection.up = stated_up(o.up);
@@ -648,13 +665,15 @@ int run_batch(BatchOptions o) {
     TrialResult r;
     r.row = unique[i];
     const auto t0 = std::chrono::steady_clock::now();
+    // The trial's bytes, in a buffer each thread keeps (no fresh pages per trial).
+    static thread_local std::vector<std::uint8_t> bytes;
     try {
-      r.hash = content_hash(r.row);
+      r.hash = content_hash(r.row, bytes);
       const auto f = finished.find(r.row.trial);
       if (f != finished.end() && f->second == r.hash) {
         r.skipped = true;
       } else {
-        run_pipeline(o, r);
+        run_pipeline(o, r, bytes);
         r.ok = true;
       }
     } catch (const std::exception& e) {
@@ -662,6 +681,7 @@ int run_batch(BatchOptions o) {
       r.error = e.what();
       if (r.hash.empty()) r.hash = "-";
     }
+    if (bytes.capacity() > (64u << 20)) std::vector<std::uint8_t>().swap(bytes);
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -164,6 +165,17 @@ int run_cycles(const CyclesOptions& a) {
       const std::string b = base_name(table.names[c]);
       if (std::find(bases.begin(), bases.end(), b) == bases.end()) bases.push_back(b);
     }
+    // The clinical rows first (pelvis, hip, knee, ankle, foot progression; X, Y, Z within
+    // each), then the rest in the file's order.
+    const auto rank = [](const std::string& b) {
+      static const char* const rows[] = {"PelvisAngles", "HipAngles", "KneeAngles", "AnkleAngles",
+                                         "FootProgressAngles"};
+      for (int r = 0; r < 5; ++r)
+        if (b.rfind(rows[r], 0) == 0 && b.size() == std::strlen(rows[r]) + 2) return r;
+      return 5;
+    };
+    std::stable_sort(bases.begin(), bases.end(),
+                     [&](const std::string& x, const std::string& y) { return rank(x) < rank(y); });
     for (const std::string& b : bases) {
       io::SvgPanel p;
       p.title = panel_title(b);
@@ -193,7 +205,19 @@ int run_cycles(const CyclesOptions& a) {
           p.series.push_back(ser);
         }
       }
-      fig.panels.push_back(p);
+      // No flat panels: a variable constant over every cycle of both sides (Plug-in-Gait's
+      // AbsAnkleAngle Y and Z are 0 by definition) says nothing.
+      bool varies = false;
+      for (const io::SvgSeries& ser : p.series) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (double v : ser.y)
+          if (std::isfinite(v)) {
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+          }
+        varies = varies || (hi - lo > 1e-9 * std::max(1.0, std::fabs(hi)));
+      }
+      if (varies) fig.panels.push_back(p);
     }
     io::write_svg(a.plot, fig);
   }

@@ -66,7 +66,12 @@ struct NormsOptions {
 // stores (Vicon's model outputs), their names without a subject prefix.
 Table control_angles(const ManifestRow& row, const Trial& trial, const NormsOptions& o) {
   if (!row.subject.empty() || subject_from_parameters(trial.parameters).size() > 0) {
-    return pig_of_trial(row.trial, trial, row.subject, row.static_path, o.prefix, o.up).table;
+    PigOfTrialOptions po;
+    po.subject = row.subject;
+    po.static_path = row.static_path;
+    po.prefix = o.prefix;
+    po.up = o.up;
+    return pig_of_trial(row.trial, trial, po).table;
   }
   Table t = table_from_trial(trial);
   for (std::string& n : t.names) n = normalised_column_name(n);

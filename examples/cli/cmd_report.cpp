@@ -24,8 +24,18 @@ namespace {
 struct ReportOptions {
   std::vector<std::string> trials;
   std::string subject, static_path, norms, out, up, prefix, title = "Gait analysis report";
+  std::string curves = "cycles";
   long fill_gaps = 0, points = 51;
+  bool kinetics = false, anonymise = false;
 };
+
+// The lower-body angles: a frame where one is NaN counts as a frame without angles.
+bool lower_body_angle(const std::string& name) {
+  for (const char* b :
+       {"PelvisAngles", "HipAngles", "KneeAngles", "AnkleAngles", "FootProgressAngles"})
+    if (name.find(b) != std::string::npos) return true;
+  return false;
+}
 
 // Per marker: frames missing (any coordinate NaN).
 std::map<std::string, std::size_t> missing_frames(const Trial& t) {
@@ -45,7 +55,10 @@ int run_report(const ReportOptions& o) {
       throw UsageError("--out is one of the trials; gaitkin never overwrites its input");
   io::ReportData d;
   d.title = o.title;
-  d.subject = o.subject;
+  d.subject = o.anonymise ? "(anonymised)" : o.subject;
+  d.anonymised = o.anonymise;
+  if (!o.anonymise) d.command_line = command_line();
+  d.curves = o.curves == "mean-sd" ? io::ReportCurves::MeanSd : io::ReportCurves::Cycles;
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
@@ -58,7 +71,8 @@ int run_report(const ReportOptions& o) {
   for (const std::string& path : o.trials) {
     Trial trial = read_input(path);
     io::ReportTrial rt;
-    rt.name = io::detail::file_name_of(path);
+    rt.name = o.anonymise ? "Trial " + std::to_string(d.trials.size() + 1)
+                          : io::detail::file_name_of(path);
     rt.frames = trial.frame_count();
     rt.rate = trial.rate;
     rt.first_frame = trial.first_frame;
@@ -71,17 +85,29 @@ int run_report(const ReportOptions& o) {
       const auto it = after.find(label);
       rt.gaps.emplace_back(label, n, n - (it == after.end() ? 0 : it->second));
     }
-    const PigTrialResult r = pig_of_trial(path, trial, o.subject, o.static_path, o.prefix, o.up);
-    std::vector<std::size_t> cols;
-    for (std::size_t c = 0; c < r.table.column_count(); ++c)
-      if (r.table.names[c].find("Angle") != std::string::npos &&
-          column_side(r.table.names[c]) != ColumnSide::Both) {
-        cols.push_back(c);
-        rt.columns.push_back(r.table.names[c]);
-      }
+    // The full body: its upper-body panels appear when the trial has the markers.
+    PigOfTrialOptions po;
+    po.subject = o.subject;
+    po.static_path = o.static_path;
+    po.prefix = o.prefix;
+    po.up = o.up;
+    po.body = PigBody::Full;
+    po.kinetics = o.kinetics;
+    const PigTrialResult r = pig_of_trial(path, trial, po, &rt.notes);
+    std::vector<std::size_t> cols, lower;
+    for (std::size_t c = 0; c < r.table.column_count(); ++c) {
+      const std::string& n = r.table.names[c];
+      const bool curve = n.find("Angle") != std::string::npos ||
+                         n.find("Moment") != std::string::npos ||
+                         n.find("Power") != std::string::npos;
+      if (!curve || column_side(n) == ColumnSide::Both) continue;
+      if (lower_body_angle(n)) lower.push_back(c);
+      cols.push_back(c);
+      rt.columns.push_back(n);
+    }
     for (std::size_t f = 0; f < r.table.row_count(); ++f) {
       bool nan = false;
-      for (std::size_t c : cols) nan = nan || !std::isfinite(r.table.columns[c][f]);
+      for (std::size_t c : lower) nan = nan || !std::isfinite(r.table.columns[c][f]);
       rt.frames_without_angles += nan;
     }
     const TrialEvents ev = trial_gait_events(trial, detection);
@@ -96,6 +122,16 @@ int run_report(const ReportOptions& o) {
             visit[rt.columns[k]][static_cast<std::size_t>(s)].push_back(cyc[k]);
     std::fprintf(stderr, "report: %s: %zu left and %zu right cycles (%s events)\n", rt.name.c_str(),
                  rt.cycles[0].cycles.size(), rt.cycles[1].cycles.size(), rt.events_source.c_str());
+    if (rt.cycles[0].cycles.empty() && rt.cycles[1].cycles.empty()) {
+      std::fprintf(stderr,
+                   "warning: %s: no gait cycle (a foot strike to the next on one side): the "
+                   "report has no curves of it\n",
+                   rt.name.c_str());
+      rt.notes.push_back("no gait cycle: no curves");
+    }
+    for (const std::string& n : rt.notes)
+      if (n.rfind("no gait", 0) != 0)
+        std::fprintf(stderr, "warning: %s: %s\n", rt.name.c_str(), n.c_str());
     d.trials.push_back(std::move(rt));
   }
   if (d.norms) {
@@ -121,9 +157,11 @@ Command add_report(CLI::App& app) {
   CLI::App* sub = add_command(
       app, "report", "a visit's trials as one self-contained HTML report",
       "gaitkin report TRIAL... [--subject S.vsk] [--static STATIC.c3d] [--norms norms.json]\n"
+      "                      [--kinetics] [--curves cycles|mean-sd] [--anonymise]\n"
       "                      [--fill-gaps MAXFRAMES] [--points N] [--title TEXT] -o report.html",
       "One HTML page (inline SVG and CSS: it opens anywhere, prints to A4) for the trials of a\n"
-      "visit: the kinematics in the clinical layout against the normal band, the\n"
+      "visit: the kinematics in the clinical layout against the normal band (the kinetics\n"
+      "with --kinetics, the upper body when the trials have its markers), the\n"
       "spatiotemporal parameters against the norms, the Gait Profile Score and the Movement\n"
       "Analysis Profile, the events and the data quality (docs/report.md).\n");
   sub->add_option("TRIAL", o->trials, "the visit's trials")
@@ -141,6 +179,15 @@ Command add_report(CLI::App& app) {
       ->type_name("N")
       ->check(whole_number(2, 1001));
   sub->add_option("--title", o->title, "the report's title")->type_name("TEXT");
+  sub->add_flag("--kinetics", o->kinetics,
+                "joint moments and powers from the force plates (cycles that struck a plate)");
+  sub->add_option("--curves", o->curves,
+                  "cycles: every cycle thin and the mean thick (default); mean-sd: the mean\n"
+                  "and a band of +/- 1 SD per side")
+      ->type_name("cycles|mean-sd")
+      ->check(one_of({"cycles", "mean-sd"}));
+  sub->add_flag("--anonymise", o->anonymise,
+                "leave out the subject's name, the file names and the command line");
   add_up(sub, o->up);
   add_out(sub, o->out, "report.html", "the report", {"html"}, false)->required();
   return {sub, [o] { return run_report(*o); }};

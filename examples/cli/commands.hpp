@@ -56,12 +56,21 @@ struct MarkerSteps {
 };
 void process_markers(Trial& trial, const MarkerSteps& steps, const char* who);
 
-/// Plug-in-Gait of `trial` (read from `path`) with the subject rules of `gaitkin angles`:
-/// `subject` (a file, or empty for the trial's PROCESSING group), `static_path` (the static
-/// calibration, or empty), `prefix` (empty: the file's one subject prefix), `up`; quiet.
-PigTrialResult pig_of_trial(const std::string& path, const Trial& trial, const std::string& subject,
-                            const std::string& static_path, const std::string& prefix,
-                            const std::string& up);
+/// What pig_of_trial() runs: the subject (file, static trial, marker prefix), the vertical,
+/// the body, and the kinetics when the trial has force plates.
+struct PigOfTrialOptions {
+  std::string subject, static_path, prefix, up;
+  PigBody body = PigBody::Lower;
+  bool kinetics = false;  ///< append the kinetics columns (a trial without plates: a warning)
+};
+/// Plug-in-Gait of `trial` (read from `path`) as `norms build`, `report` and `batch` run it,
+/// with the subject rules of `gaitkin angles` (`subject`: a file, or empty for the trial's
+/// PROCESSING group; `static_path`: the static calibration, or empty; `prefix`: empty for the
+/// file's one subject prefix); quiet. With `kinetics` the kinetics columns are appended to the
+/// table; `warnings` receives what was left out and why.
+PigTrialResult pig_of_trial(const std::string& path, const Trial& trial,
+                            const PigOfTrialOptions& options,
+                            std::vector<std::string>* warnings = nullptr);
 
 /// A trial's gait events as `cycles`, `batch` and `norms build` take them: the stored ones,
 /// else those detected from the markers (with the vertical the detection decided).

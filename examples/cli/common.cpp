@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/csv.hpp"
+#include "gaitkin/io/force_plates.hpp"
 #include "gaitkin/io/subject_file.hpp"
 #include "gaitkin/io/trial_io.hpp"
 #include "gaitkin/pig.hpp"
@@ -132,22 +133,37 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool qu
   return out;
 }
 
-PigTrialResult pig_of_trial(const std::string& path, const Trial& trial, const std::string& subject,
-                            const std::string& static_path, const std::string& prefix,
-                            const std::string& up) {
+PigTrialResult pig_of_trial(const std::string& path, const Trial& trial, const PigOfTrialOptions& o,
+                            std::vector<std::string>* warnings) {
   AnglesOptions a;
   a.trial = path;
-  a.subject = subject;
-  a.static_path = static_path;
-  if (!prefix.empty()) {
-    a.prefix = prefix;
+  a.subject = o.subject;
+  a.static_path = o.static_path;
+  if (!o.prefix.empty()) {
+    a.prefix = o.prefix;
     a.given.insert("--prefix");
   }
   const PigModel model(angles_subject(a, trial, true).measurements);
   PigTrialOptions po;
+  po.body = o.body;
   po.subject_prefix = marker_prefix(a, trial);
-  po.up = stated_up(up);
-  return pig_run_trial(model, trial, po);
+  po.up = stated_up(o.up);
+  po.keep_frames = o.kinetics;
+  PigTrialResult pig = pig_run_trial(model, trial, po);
+  if (!o.kinetics) return pig;
+  const std::vector<ForcePlate> plates = io::read_force_plates(trial);
+  if (plates.empty()) {
+    if (warnings) warnings->push_back("--kinetics: the trial has no force plates; kinematics only");
+    return pig;
+  }
+  PigKineticsOptions ko;
+  ko.trial = po;
+  const PigKineticsResult k = pig_run_kinetics(model, trial, plates, ko, &pig);
+  for (std::size_t c = 2; c < k.table.column_count(); ++c) {
+    pig.table.names.push_back(k.table.names[c]);
+    pig.table.columns.push_back(k.table.columns[c]);
+  }
+  return pig;
 }
 
 Trial read_input(const std::string& path, bool quiet) {

@@ -152,3 +152,67 @@ def test_refusals(report, tmp_path):
     r = gaitkin("report", VICON / "Movement_trial.c3d", "--subject", tmp_path / "none.vsk", "-o",
                 tmp_path / "r.html", check=False)
     assert r.returncode == 2 and not (tmp_path / "r.html").exists()
+
+
+def test_the_header_names_the_trials_and_the_command_line(report):
+    d, _ = report
+    html = (d / "report.html").read_text()
+    assert "Movement_trial.c3d, second.c3d" in html
+    command = re.search(r"<p>Command: <code>([^<]*)</code></p>", html)
+    assert command, "the exact command line is missing"
+    assert " report " in command.group(1) and "--norms" in command.group(1)
+
+
+@pytest.fixture(scope="module")
+def kinetics_report(tmp_path_factory):
+    d = tmp_path_factory.mktemp("kinetics_report")
+    r = gaitkin("report", VICON / "Movement_trial.c3d", "--subject", VICON / "Test.vsk",
+                "--kinetics", "--curves", "mean-sd", "--anonymise", "-o", d / "report.html")
+    return d, r
+
+
+def test_kinetics_and_upper_body_panels_when_the_trial_has_them(kinetics_report):
+    d, r = kinetics_report
+    dom = chromium("--dump-dom", (d / "report.html").as_uri()).stdout
+    for section in ("kinematics", "kinetics", "upper-body", "spatiotemporal", "quality"):
+        assert f'id="{section}"' in dom, section
+    # The cycles that struck a plate have kinetics: the sagittal moments and powers at least.
+    for title in ("Hip moment, sagittal", "Knee moment, sagittal", "Ankle moment, sagittal",
+                  "Hip power", "Knee power", "Ankle power"):
+        assert f">{title}</text>" in dom, title
+    # Movement_trial has every upper-body marker.
+    for title in ("Thorax tilt", "Head tilt", "Shoulder flexion", "Elbow flexion"):
+        assert f">{title}</text>" in dom, title
+    # The kinematics of the lower-body-only report are the same panels: the upper body adds a
+    # section, never a panel among the lower body's.
+    kin = dom[dom.index('id="kinematics"'):dom.index('id="kinetics"')]
+    assert ">Thorax tilt</text>" not in kin
+
+
+def test_mean_sd_curves_draw_bands_not_cycles(kinetics_report, report):
+    d, _ = kinetics_report
+    html = (d / "report.html").read_text()
+    assert "band of \u00b1 1 SD" in html
+    # Every cycle thin (0.70 px) only in the default; mean-sd draws the side bands instead.
+    assert 'stroke-width="0.70"' not in html
+    assert html.count('<polygon fill="#d62728" fill-opacity="0.2"') >= 12
+    default = (report[0] / "report.html").read_text()
+    assert 'stroke-width="0.70"' in default
+    assert '<polygon fill="#d62728" fill-opacity="0.2"' not in default
+
+
+def test_anonymise_leaves_out_the_name_the_paths_and_the_command_line(kinetics_report):
+    d, r = kinetics_report
+    html = (d / "report.html").read_text()
+    assert "Anonymised (--anonymise)" in html
+    for secret in ("Movement_trial", "Test.vsk", str(VICON), str(d), "Command:"):
+        assert secret not in html, secret
+    assert "Trial 1" in html
+    assert "(anonymised)" in html
+
+
+def test_a_trial_without_gait_cycles_is_a_warning_not_a_silent_empty_page(tmp_path):
+    r = gaitkin("report", VICON / "Static_trial.c3d", "--subject", VICON / "Test.vsk", "-o",
+                tmp_path / "static.html")
+    assert "warning:" in r.stderr and "no gait cycle" in r.stderr
+    assert "no gait cycle: no curves" in (tmp_path / "static.html").read_text()

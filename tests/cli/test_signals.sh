@@ -88,6 +88,7 @@ first=$(grep "^Right,1,0," cyc.csv > r0.csv; column RHipAngles_X <(head -1 cyc.c
 check "the cycle starts at the foot strike's angle" '[ -n "$at377" ] && [ -n "$first" ] && awk -v a="$at377" -v b="$first" "BEGIN{d=a-b; exit !(d<1e-3 && d>-1e-3)}"'
 check "summary: stride time worked from the events (131 frames at 120 Hz)" 'grep -q "\"stride_time_s\": 1.0916" sum.json && grep -q "\"stance_pct\": 61.83" sum.json'
 check "svg has panels with axis labels and a legend" 'grep -q "Gait cycle (%)" cyc.svg && grep -q "Angle (deg)" cyc.svg && grep -q "Left (mean" cyc.svg && grep -q "#d62728" cyc.svg && grep -q "#2ca02c" cyc.svg'
+check "svg: the clinical rows first, no flat panel (AbsAnkleAngle Y and Z are 0)" 'grep -q "AbsAnkleAngle X" cyc.svg && ! grep -q "AbsAnkleAngle [YZ]" cyc.svg && [ "$(grep -o "Pelvis angles X\|Hip angles X\|FootProgress angles Z\|AbsAnkleAngle X" cyc.svg | tr "\n" ,)" = "Pelvis angles X,Hip angles X,FootProgress angles Z,AbsAnkleAngle X," ]'
 "$gk" cycles o.csv --trial "$nz" --points 51 --out c51.csv 2>/dev/null
 check "--points 51 gives 2 % steps" '[ $(grep -c "^Left,1," c51.csv) -eq 51 ] && grep -q "^Left,1,2," c51.csv'
 "$gk" cycles o.csv --trial "$nz" 2>err.txt; rc=$?

@@ -46,6 +46,16 @@ struct C3dReadOptions {
   /// Trial::warnings (docs/io.md, "NaN policy"); false reads it as a position at the lab's
   /// origin, as ezc3d, BTK and the other readers do.
   bool zero_markers_are_gaps = true;
+  /// false: the analog samples are neither read into the trial nor converted (for a pipeline
+  /// that uses no analog data: no force plates, EMG or other channels). Trial::analog keeps
+  /// the channels' labels, descriptions, units and rate; its `samples` is 0 x 0, so force
+  /// plates cannot be read from such a trial (io::read_force_plates() says so).
+  bool analog = true;
+  /// false: the points the file lists as model outputs (POINT:ANGLES, FORCES, MOMENTS, POWERS,
+  /// SCALARS, REACTIONS: Vicon's stored Plug-in-Gait results, say) are left out of the trial
+  /// (labels, kinds and samples), for a pipeline that computes its own. Markers and points of
+  /// no listed kind are kept.
+  bool model_outputs = true;
 };
 
 namespace detail {
@@ -188,8 +198,11 @@ struct C3dLayout {
   std::uint64_t data_offset = 0;
   std::uint64_t frames = 0;
   std::uint64_t frame_bytes = 0;
-  std::size_t points = 0;
+  std::size_t points = 0;       ///< points stored per frame
+  std::size_t kept_points = 0;  ///< points read into the trial (C3dReadOptions::model_outputs)
+  std::vector<std::ptrdiff_t> point_dest;  ///< per stored point: its index in the trial, or -1
   std::size_t channels = 0;
+  bool convert_analog = true;  ///< C3dReadOptions::analog
   std::size_t samples_per_frame = 0;
   bool float_storage = false;
   bool analog_unsigned = false;
@@ -212,8 +225,11 @@ void c3d_convert_frames(const std::uint8_t* frames, std::uint64_t first, std::ui
   for (std::uint64_t k = 0; k < count; ++k) {
     const std::uint64_t f = first + k;
     const std::uint8_t* p = frames + k * L.frame_bytes;
-    double* out = positions + f * L.points * 3;
-    for (std::size_t i = 0; i < L.points; ++i, p += 4 * word, out += 3) {
+    double* row = positions + f * L.kept_points * 3;
+    for (std::size_t i = 0; i < L.points; ++i, p += 4 * word) {
+      const std::ptrdiff_t d = L.point_dest[i];
+      if (d < 0) continue;
+      double* out = row + 3 * d;
       const double m = L.point_factor[i];
       if constexpr (Float) {
         const float r = D::f32(p + 12);
@@ -236,9 +252,10 @@ void c3d_convert_frames(const std::uint8_t* frames, std::uint64_t first, std::ui
       // A marker at exactly the lab origin with a valid residual is a writer's gap.
       if (out[0] == 0.0 && out[1] == 0.0 && out[2] == 0.0 && L.zero_is_gap[i]) {
         out[0] = out[1] = out[2] = nan;
-        ++zero_samples[i];
+        ++zero_samples[d];
       }
     }
+    if (!L.convert_analog) continue;
     for (std::size_t s = 0; s < spf; ++s) {
       const Eigen::Index row = static_cast<Eigen::Index>(f * spf + s);
       for (std::size_t c = 0; c < L.channels; ++c, p += word) {
@@ -254,7 +271,8 @@ void c3d_convert_frames(const std::uint8_t* frames, std::uint64_t first, std::ui
 }
 
 /// Converts `count` whole frames starting at trial frame index `first` into `t`, counting
-/// per point the samples at (0, 0, 0) read as gaps into `zero_samples` (one per point).
+/// per point the samples at (0, 0, 0) read as gaps into `zero_samples` (one per point of the
+/// trial).
 inline void c3d_convert(const std::uint8_t* frames, std::uint64_t first, std::uint64_t count,
                         const C3dLayout& L, Trial& t, std::uint64_t* zero_samples) {
   double* pos = t.positions.data();
@@ -634,6 +652,24 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
         (L.float_storage ? 1.0 : scale) * (t.kinds[i] == PointKind::Marker ? unit_factor : 1.0);
     L.zero_is_gap[i] = options.zero_markers_are_gaps && t.kinds[i] == PointKind::Marker;
   }
+  // The points read into the trial: all, or (model_outputs = false) all but the listed
+  // model outputs, kept in file order.
+  L.point_dest.assign(L.points, -1);
+  L.kept_points = 0;
+  for (std::size_t i = 0; i < L.points; ++i) {
+    const bool output = t.kinds[i] != PointKind::Marker;  // the reader sets listed kinds only
+    if (!options.model_outputs && output) continue;
+    const std::size_t d = L.kept_points++;
+    L.point_dest[i] = static_cast<std::ptrdiff_t>(d);
+    if (d == i) continue;
+    t.labels[d] = std::move(t.labels[i]);
+    t.descriptions[d] = std::move(t.descriptions[i]);
+    t.kinds[d] = t.kinds[i];
+  }
+  t.labels.resize(L.kept_points);
+  t.descriptions.resize(L.kept_points);
+  t.kinds.resize(L.kept_points);
+  if (L.kept_points == 0) t.frames_without_points = static_cast<std::size_t>(L.frames);
 
   // ---- analog -----------------------------------------------------------------------------
   t.analog.labels = c3d_string_list(analog, "LABELS");
@@ -678,11 +714,12 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
 
   // ---- the data section, in bulk --------------------------------------------------------
   // Sizes are bounded by the data section checked above (at most 3x and 4x its bytes).
-  const auto values = static_cast<std::size_t>(L.frames * L.points * 3);
+  const auto values = static_cast<std::size_t>(L.frames * L.kept_points * 3);
   t.positions.reserve(values);
   c3d_prefault(t.positions.data(), values * sizeof(double));
   t.positions.resize(values);
-  if (L.channels > 0) {
+  L.convert_analog = options.analog;
+  if (L.channels > 0 && L.convert_analog) {
     t.analog.samples.resize(static_cast<Eigen::Index>(L.frames * L.samples_per_frame),
                             static_cast<Eigen::Index>(L.channels));
     c3d_prefault(t.analog.samples.data(),
@@ -735,7 +772,7 @@ inline Trial read_c3d_bytes(const std::uint8_t* data, std::size_t size,
   const detail::C3dBytes f(data, size, name_for_errors);
   Trial t;
   const detail::C3dLayout L = detail::c3d_read_head(f, size, t, options);
-  std::vector<std::uint64_t> zero_samples(L.points, 0);
+  std::vector<std::uint64_t> zero_samples(L.kept_points, 0);
   if (L.frames > 0 && L.frame_bytes > 0)
     detail::c3d_convert(data + L.data_offset, 0, L.frames, L, t, zero_samples.data());
   detail::c3d_report_zero_samples(t, zero_samples);
@@ -799,7 +836,7 @@ inline Trial read_c3d(const std::string& path, const C3dReadOptions& options = {
   Trial t;
   const detail::C3dLayout L =
       detail::c3d_read_head(detail::C3dBytes(head.data(), head.size(), path), size, t, options);
-  std::vector<std::uint64_t> zero_samples(L.points, 0);
+  std::vector<std::uint64_t> zero_samples(L.kept_points, 0);
   if (L.frames == 0 || L.frame_bytes == 0) return t;
   const std::uint64_t per_chunk = std::max<std::uint64_t>(1, (256u << 10) / L.frame_bytes);
   std::vector<std::uint8_t>& chunk = scratch.chunk;

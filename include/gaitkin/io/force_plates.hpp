@@ -63,7 +63,8 @@ inline double number_at(const std::vector<double>& v, std::size_t i) {
 ///   Nexus writes (1, 0)) or outside the trial is not used, with a note;
 /// - saturation: in a file with integer samples, a channel at the int16 (or unsigned) limit is
 ///   a saturated converter: that sample's wrench is NaN.
-/// Throws nothing for a bad plate: ForcePlate::problem says why it is unusable.
+/// Throws nothing for a bad plate: ForcePlate::problem says why it is unusable; throws
+/// InvalidArgument for a trial read without its analog samples (C3dReadOptions::analog).
 inline std::vector<ForcePlate> read_force_plates(const Trial& trial,
                                                  const ForcePlateReadOptions& options = {}) {
   std::vector<ForcePlate> plates;
@@ -74,6 +75,13 @@ inline std::vector<ForcePlate> read_force_plates(const Trial& trial,
   const double used_value = used->numbers.front();
   if (!(used_value >= 1) || !(used_value <= 64)) return plates;
   const auto n = static_cast<std::size_t>(used_value);
+  // A trial read without its analog samples (C3dReadOptions::analog = false) keeps the
+  // channels' names but not their samples: its plates cannot be read, and saying so beats
+  // plates that are silently unusable.
+  if (!trial.analog.labels.empty() && trial.analog.samples.size() == 0 && trial.frame_count() > 0)
+    throw InvalidArgument("the trial's " + std::to_string(n) +
+                          " force plates cannot be read: it was read without its analog samples "
+                          "(C3dReadOptions::analog = false)");
 
   const std::vector<double> types = detail::c3d_number_list(fp, "TYPE");
   const Parameter* channel = fp->find("CHANNEL");

@@ -4,9 +4,10 @@
 /// screen and printable to A4 (print CSS, a page break before each section). Sections: the
 /// kinematics in the clinical layout (rows pelvis, hip, knee, ankle, foot progression; columns
 /// sagittal, frontal, transverse; left red, right green; each cycle thin, the side's mean thick;
-/// the normative band grey; each side's mean foot off as a dashed vertical line), the
-/// spatiotemporal parameters against the norms (flagged outside 2 SD), the Gait Profile Score
-/// and the Movement Analysis Profile, the events, and the data quality.
+/// the normative band grey; each side's mean foot off as a dashed vertical line), the kinetics
+/// and the upper body when a trial has them, the spatiotemporal parameters against the norms
+/// (flagged outside 2 SD), the Gait Profile Score and the Movement Analysis Profile, the
+/// events, and the data quality.
 #pragma once
 
 #include <algorithm>
@@ -44,6 +45,13 @@ struct ReportTrial {
   /// Markers with missing frames before any gap filling: (label, frames missing, frames filled)
   std::vector<std::tuple<std::string, std::size_t, std::size_t>> gaps;
   std::size_t frames_without_angles = 0;  ///< frames where a lower-body angle is NaN
+  std::vector<std::string> notes;         ///< what was left out of this trial and why
+};
+
+/// How the cycles of a side are drawn.
+enum class ReportCurves {
+  Cycles,  ///< every cycle thin, the visit's mean thick
+  MeanSd,  ///< the visit's mean thick and a band of +/- 1 SD in the side's colour
 };
 
 /// What a report shows.
@@ -51,6 +59,9 @@ struct ReportData {
   std::string title = "Gait analysis report";
   std::string subject;       ///< subject file or name
   std::string generated_by;  ///< "gaitkin 0.1.0, 2026-12-21"
+  std::string command_line;  ///< the exact command line (empty: not shown)
+  bool anonymised = false;   ///< the subject's name and file paths were left out
+  ReportCurves curves = ReportCurves::Cycles;
   std::size_t points = 51;
   std::vector<ReportTrial> trials;
   std::optional<Norms> norms;
@@ -85,6 +96,47 @@ inline const std::array<ClinicalPanel, 13>& clinical_panels() {
   return p;
 }
 
+// The kinetic panels (Plug-in-Gait's internal moments of the proximal segment on the distal,
+// in the distal segment, per kg; the joint's total power in Z), row by row: hip, knee, ankle;
+// columns sagittal moment, frontal moment, power. The sign words follow Vicon's data
+// (docs/report.md, "Kinetics").
+inline const std::array<ClinicalPanel, 9>& kinetic_panels() {
+  static const std::array<ClinicalPanel, 9> p = {{
+      {"HipMoment_X", "Hip moment, sagittal", "Extensor (+) / flexor (-) (N.mm/kg)"},
+      {"HipMoment_Y", "Hip moment, frontal", "Abductor (+) / adductor (-) (N.mm/kg)"},
+      {"HipPower_Z", "Hip power", "Generation (+) / absorption (-) (W/kg)"},
+      {"KneeMoment_X", "Knee moment, sagittal", "Extensor (+) / flexor (-) (N.mm/kg)"},
+      {"KneeMoment_Y", "Knee moment, frontal", "Abductor (+) / adductor (-) (N.mm/kg)"},
+      {"KneePower_Z", "Knee power", "Generation (+) / absorption (-) (W/kg)"},
+      {"AnkleMoment_X", "Ankle moment, sagittal", "Plantarflexor (+) / dorsiflexor (-) (N.mm/kg)"},
+      {"AnkleMoment_Y", "Ankle moment, frontal", "Plug-in-Gait Y (N.mm/kg)"},
+      {"AnklePower_Z", "Ankle power", "Generation (+) / absorption (-) (W/kg)"},
+  }};
+  return p;
+}
+
+// The upper-body panels (Plug-in-Gait's full body; signs as docs/conventions.md tabulates
+// them), row by row: head, thorax, spine, shoulder, elbow and wrist.
+inline const std::array<ClinicalPanel, 14>& upper_body_panels() {
+  static const std::array<ClinicalPanel, 14> p = {{
+      {"HeadAngles_X", "Head tilt", "Nose up (+) / down (-) (deg)"},
+      {"HeadAngles_Y", "Head obliquity", "Plug-in-Gait Y (deg)"},
+      {"HeadAngles_Z", "Head rotation", "Plug-in-Gait Z (deg)"},
+      {"ThoraxAngles_X", "Thorax tilt", "Forward (+) / backward (-) (deg)"},
+      {"ThoraxAngles_Y", "Thorax obliquity", "Plug-in-Gait Y (deg)"},
+      {"ThoraxAngles_Z", "Thorax rotation", "Plug-in-Gait Z (deg)"},
+      {"SpineAngles_X", "Spine flexion", "Plug-in-Gait X (deg)"},
+      {"SpineAngles_Y", "Spine lateral flexion", "Plug-in-Gait Y (deg)"},
+      {"SpineAngles_Z", "Spine rotation", "Plug-in-Gait Z (deg)"},
+      {"ShoulderAngles_X", "Shoulder flexion", "Flexion (+) / extension (-) (deg)"},
+      {"ShoulderAngles_Y", "Shoulder abduction", "Plug-in-Gait Y (deg)"},
+      {"ShoulderAngles_Z", "Shoulder rotation", "Plug-in-Gait Z (deg)"},
+      {"ElbowAngles_X", "Elbow flexion", "Flexion (+) / extension (-) (deg)"},
+      {"WristAngles_X", "Wrist flexion", "Plug-in-Gait X (deg)"},
+  }};
+  return p;
+}
+
 inline const char* const kSideColour[2] = {"#d62728", "#2ca02c"};  // Vicon: left red, right green
 
 inline std::string html_escape(const std::string& s) { return xml_escape(s); }
@@ -113,8 +165,9 @@ inline std::array<double, 2> mean_foot_off(const ReportData& d) {
   return out;
 }
 
-// The panel of one clinical variable: every cycle of every trial thin, the visit's mean thick,
-// the norm band; empty (no series) when no trial has a value.
+// The panel of one clinical variable: every cycle of every trial thin and the visit's mean
+// thick (or the mean and a +/- 1 SD band), the norm band; empty (no series) when no trial has
+// a value.
 inline SvgPanel clinical_panel(const ReportData& d, const ClinicalPanel& cp,
                                const std::array<double, 2>& foot_off) {
   SvgPanel p;
@@ -149,28 +202,46 @@ inline SvgPanel clinical_panel(const ReportData& d, const ClinicalPanel& cp,
       if (it == t.columns.end()) continue;
       const std::size_t k = static_cast<std::size_t>(it - t.columns.begin());
       for (const auto& cyc : t.cycles[static_cast<std::size_t>(s)].curves) {
+        bool finite = false;
+        for (double v : cyc[k]) finite = finite || std::isfinite(v);
+        if (!finite) continue;  // e.g. a cycle's moments without a plate
         all.push_back(cyc[k]);
-        SvgSeries line;
-        line.colour = kSideColour[s];
-        line.width = 0.7;
-        line.x = pct;
-        line.y = cyc[k];
         for (double v : cyc[k])
           if (std::isfinite(v)) {
             lo = std::min(lo, v);
             hi = std::max(hi, v);
             any = true;
           }
+        if (d.curves == ReportCurves::MeanSd) continue;
+        SvgSeries line;
+        line.colour = kSideColour[s];
+        line.width = 0.7;
+        line.x = pct;
+        line.y = cyc[k];
         p.series.push_back(line);
       }
     }
     if (all.empty()) continue;
+    const CurveStats st = curve_stats(all);
     SvgSeries mean;
-    mean.label = s == 0 ? "Left (cycles, mean)" : "Right (cycles, mean)";
     mean.colour = kSideColour[s];
     mean.width = 2.6;
     mean.x = pct;
-    mean.y = curve_stats(all).mean;
+    mean.y = st.mean;
+    if (d.curves == ReportCurves::MeanSd) {
+      mean.label = s == 0 ? "Left (mean \u00b1 1 SD)" : "Right (mean \u00b1 1 SD)";
+      for (std::size_t k = 0; k < st.mean.size(); ++k) {
+        const double sd = std::isfinite(st.sd[k]) ? st.sd[k] : 0.0;
+        mean.band_low.push_back(st.mean[k] - sd);
+        mean.band_high.push_back(st.mean[k] + sd);
+        if (std::isfinite(st.mean[k])) {
+          lo = std::min(lo, st.mean[k] - sd);
+          hi = std::max(hi, st.mean[k] + sd);
+        }
+      }
+    } else {
+      mean.label = s == 0 ? "Left (cycles, mean)" : "Right (cycles, mean)";
+    }
     p.series.push_back(mean);
   }
   if (!any) {
@@ -188,6 +259,25 @@ inline SvgPanel clinical_panel(const ReportData& d, const ClinicalPanel& cp,
       p.series.push_back(fo);
     }
   return p;
+}
+
+// The non-empty panels of `list` as one figure's SVG (empty when every panel is empty).
+template <std::size_t N>
+inline std::string panels_svg(const ReportData& d, const std::array<ClinicalPanel, N>& list,
+                              const std::array<double, 2>& foot_off, const std::string& title) {
+  SvgFigure fig;
+  fig.title = title;
+  fig.columns = 3;
+  for (const ClinicalPanel& cp : list) {
+    SvgPanel p = clinical_panel(d, cp, foot_off);
+    if (!p.series.empty()) fig.panels.push_back(std::move(p));
+  }
+  return fig.panels.empty() ? std::string() : svg_string(fig);
+}
+
+inline const char* curves_words(ReportCurves c) {
+  return c == ReportCurves::MeanSd ? "the visit's mean thick with a band of \u00b1 1 SD"
+                                   : "each cycle thin, the mean over the visit thick";
 }
 
 // The Movement Analysis Profile: per variable the left and right GVS as bars, then the GPS.
@@ -258,11 +348,20 @@ inline std::string report_html(const ReportData& d) {
     << "</style>\n</head>\n<body>\n";
   o << "<header><h1>" << html_escape(d.title)
     << "</h1>\n<p>Subject: " << html_escape(d.subject.empty() ? "(not given)" : d.subject)
-    << ". Trials: " << d.trials.size() << ". Normative data: "
+    << ". Trials: " << d.trials.size() << " (";
+  for (std::size_t i = 0; i < d.trials.size(); ++i)
+    o << (i ? ", " : "") << html_escape(d.trials[i].name);
+  o << "). Normative data: "
     << (d.norms ? html_escape(d.norms->source) + " (" + std::to_string(d.norms->cycles) +
                       " cycles of " + std::to_string(d.norms->subjects) + " subjects)"
                 : std::string("none given"))
-    << ". " << html_escape(d.generated_by) << ".</p></header>\n";
+    << ". " << html_escape(d.generated_by) << ".</p>\n";
+  if (d.anonymised)
+    o << "<p>Anonymised (--anonymise): the subject's name, the file names and the command line "
+         "are left out.</p>\n";
+  else if (!d.command_line.empty())
+    o << "<p>Command: <code>" << html_escape(d.command_line) << "</code></p>\n";
+  o << "</header>\n";
 
   // Kinematics.
   const std::array<double, 2> fo = detail::mean_foot_off(d);
@@ -276,8 +375,9 @@ inline std::string report_html(const ReportData& d) {
   }
   o << "<section id=\"kinematics\" class=\"first\">\n<h2>Kinematics</h2>\n"
     << "<p>Rows pelvis, hip, knee, ankle, foot progression; columns sagittal, frontal, "
-       "transverse. Left red, right green; each cycle thin, the mean over the visit thick; "
-       "dashed: mean foot off; grey: normal mean \u00b1 1 SD.</p>\n";
+       "transverse. Left red, right green; "
+    << detail::curves_words(d.curves)
+    << "; dashed: mean foot off; grey: normal mean \u00b1 1 SD.</p>\n";
   if (!fig.panels.empty()) o << "<div class=\"panels\">" << svg_string(fig) << "</div>\n";
   SvgPanel foot = detail::clinical_panel(d, panels.back(), fo);
   if (!foot.series.empty()) {
@@ -289,6 +389,27 @@ inline std::string report_html(const ReportData& d) {
     o << "<div class=\"foot\">" << svg_string(ff) << "</div>\n";
   }
   o << "</section>\n";
+
+  // Kinetics and the upper body, when a trial has them (no empty panels, no empty section).
+  const std::string kinetics =
+      detail::panels_svg(d, detail::kinetic_panels(), fo,
+                         "Kinetics (" + std::to_string(d.points) + " points per cycle)");
+  if (!kinetics.empty())
+    o << "<section id=\"kinetics\">\n<h2>Kinetics</h2>\n<p>Rows hip, knee, ankle; columns "
+         "sagittal moment, frontal moment, power (Plug-in-Gait's internal joint moments per kg "
+         "of body mass, the joint's total power). Cycles whose foot struck no force plate have "
+         "no kinetics and are left out. Left red, right green; "
+      << detail::curves_words(d.curves) << ".</p>\n<div class=\"panels\">" << kinetics
+      << "</div>\n</section>\n";
+  const std::string upper =
+      detail::panels_svg(d, detail::upper_body_panels(), fo,
+                         "Upper body (" + std::to_string(d.points) + " points per cycle)");
+  if (!upper.empty())
+    o << "<section id=\"upper-body\">\n<h2>Upper body</h2>\n<p>Rows head, thorax, spine, "
+         "shoulder, elbow and wrist (Plug-in-Gait's full body; signs in docs/conventions.md). "
+         "Left red, right green; "
+      << detail::curves_words(d.curves) << ".</p>\n<div class=\"panels\">" << upper
+      << "</div>\n</section>\n";
 
   // Spatiotemporal parameters: each side's mean over the visit's cycles.
   o << "<section id=\"spatiotemporal\">\n<h2>Spatiotemporal parameters</h2>\n<table>\n"
@@ -364,7 +485,7 @@ inline std::string report_html(const ReportData& d) {
   // Data quality.
   o << "<section id=\"quality\">\n<h2>Data quality</h2>\n<table>\n<tr><th>trial</th><th>frames"
        "</th><th>cycles (L/R)</th><th>frames without angles</th><th>markers with gaps</th>"
-       "</tr>\n";
+       "<th>notes</th></tr>\n";
   for (const ReportTrial& t : d.trials) {
     std::string gaps;
     for (const auto& [label, missing, filled] : t.gaps)
@@ -372,7 +493,9 @@ inline std::string report_html(const ReportData& d) {
               " filled); ";
     o << "<tr><td>" << html_escape(t.name) << "</td><td>" << t.frames << "</td><td>"
       << t.cycles[0].cycles.size() << " / " << t.cycles[1].cycles.size() << "</td><td>"
-      << t.frames_without_angles << "</td><td>" << (gaps.empty() ? "none" : gaps) << "</td></tr>\n";
+      << t.frames_without_angles << "</td><td>" << (gaps.empty() ? "none" : gaps) << "</td><td>";
+    for (const std::string& n : t.notes) o << html_escape(n) << "; ";
+    o << "</td></tr>\n";
   }
   o << "</table>\n</section>\n</body>\n</html>\n";
   return o.str();

@@ -18,13 +18,14 @@
 
 namespace gaitkin::io::detail {
 
-/// Reads a whole file into memory; throws IoError if it cannot be opened or read, or if it is
-/// larger than `max_bytes` (default 4 GiB).
-inline std::vector<std::uint8_t> read_file_bytes(const std::string& path,
-                                                 std::uint64_t max_bytes = (1ull << 32)) {
+/// Reads a whole file into `bytes` (resized to the file's size; a buffer reused across calls
+/// keeps its capacity, so reading many files does not fault in fresh pages each time); throws
+/// IoError if it cannot be opened or read, or if it is larger than `max_bytes`.
+inline void read_file_bytes(const std::string& path, std::vector<std::uint8_t>& bytes,
+                            std::uint64_t max_bytes = (1ull << 32)) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) throw IoError(path, std::string("cannot open for reading: ") + std::strerror(errno));
-  std::vector<std::uint8_t> bytes;
+  bytes.clear();
   if (std::fseek(f, 0, SEEK_END) == 0) {
     const long size = std::ftell(f);
     if (size < 0) {
@@ -44,6 +45,14 @@ inline std::vector<std::uint8_t> read_file_bytes(const std::string& path,
     }
   }
   std::fclose(f);
+}
+
+/// Reads a whole file into memory; throws IoError if it cannot be opened or read, or if it is
+/// larger than `max_bytes` (default 4 GiB).
+inline std::vector<std::uint8_t> read_file_bytes(const std::string& path,
+                                                 std::uint64_t max_bytes = (1ull << 32)) {
+  std::vector<std::uint8_t> bytes;
+  read_file_bytes(path, bytes, max_bytes);
   return bytes;
 }
 

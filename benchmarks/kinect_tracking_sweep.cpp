@@ -3,6 +3,9 @@
 //
 //   kinect_tracking_sweep [--errors 20,30,40] [--seeds N] [--frames N]
 //
+// Built with the benchmarks (-DGAITKIN_BUILD_BENCHMARKS=ON, e.g. build/bench of
+// scripts/bench.sh): cmake --build build/bench --target kinect_tracking_sweep.
+//
 // Per skeleton error and seed, gaitkin's default tracker on a walk with LANK hidden in frames
 // 8-10: landmark-frames tracked (within 25 mm of the truth) of those visible, mean and largest
 // 3-D error, swaps (an estimate nearer another landmark's truth than its own), estimates
