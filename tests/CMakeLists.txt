@@ -110,14 +110,24 @@ if(GAITKIN_HAVE_CERES)
 endif()
 
 # ---- every public header compiles and links on its own ----------------------
-# One translation unit per header, compiled with -fkeep-inline-functions (every inline function
-# of the header is emitted) and, for headers whose entry points are templates, a probe from
-# header_probes/ that instantiates them; all linked into one program. A header that uses a
-# function its own includes only declare fails to link. See header_probes/README.md.
+# One translation unit per header (self-contained: it compiles with nothing before it, twice,
+# for its include guard) and, for headers whose entry points are templates, a probe from
+# header_probes/ that instantiates them; all linked into one program. The link check proper is
+# one more unit holding every core header, compiled with -fkeep-inline-functions (every inline
+# function emitted): a function the headers only declare and nowhere define fails to link.
+# Until session 8 each core header's own unit carried the flag, which emitted the inline
+# functions of every header it includes in every unit (about 150 s of the test run's compile
+# CPU). The units were linked into one program, so an inline function one header lacks and
+# another defines linked anyway: for those the combined unit finds what the per-header units
+# did. What it no longer finds: a template specialisation a header instantiates without its
+# definition in view (Eigen's determinant() with <Eigen/Core> only), when another header's
+# includes define it; before, that failed only if no other unit instantiated the same
+# specialisation. docs/performance.md has the figures; header_probes/README.md the probes.
 if(GAITKIN_HEADER_CHECK)
   file(GLOB_RECURSE _headers RELATIVE "${PROJECT_SOURCE_DIR}/include"
        CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/gaitkin/*.hpp")
   set(_tus "")
+  set(_core_includes "")
   foreach(_h IN LISTS _headers)
     string(MAKE_C_IDENTIFIER "${_h}" _id)
     # gom/ headers need Ceres; skip them when it was not found.
@@ -138,18 +148,22 @@ if(GAITKIN_HEADER_CHECK)
     set(_tu "${CMAKE_CURRENT_BINARY_DIR}/header_check/${_id}.cpp")
     file(CONFIGURE OUTPUT "${_tu}" CONTENT "#include <${_h}>\n#include <${_h}>\n${_probe}\n")
     list(APPEND _tus "${_tu}")
-    # Only for the core headers (not the umbrellas, whose headers are each checked here). Not
-    # for io/: with every inline function of <filesystem> emitted, libstdc++ 12's
+    # The link check's unit: the core headers (not the umbrellas, whose headers are listed
+    # anyway). Not io/: with every inline function of <filesystem> emitted, libstdc++ 12's
     # path::_List::type, which libstdc++.so does not export, is left undefined (a false alarm).
-    # Not for gom/: emitting every inline function of Ceres costs a minute of the test run's
-    # compile time, and gom's entry points are templates the tests instantiate and link.
+    # Not gom/: emitting every inline function of Ceres costs a minute, and gom's entry points
+    # are templates the tests instantiate and link.
     if(NOT _h MATCHES "^gaitkin/(io|gom)[/.]"
        AND NOT _h MATCHES "^gaitkin/(gaitkin|pig|signal|stats|kinect)\\.hpp$")
-      set_source_files_properties("${_tu}" PROPERTIES COMPILE_OPTIONS "-fkeep-inline-functions")
+      string(APPEND _core_includes "#include <${_h}>\n")
     endif()
   endforeach()
+  set(_inline_tu "${CMAKE_CURRENT_BINARY_DIR}/header_check/all_core_inline_functions.cpp")
+  file(CONFIGURE OUTPUT "${_inline_tu}" CONTENT "${_core_includes}")
+  set_source_files_properties("${_inline_tu}" PROPERTIES COMPILE_OPTIONS "-fkeep-inline-functions")
   file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/header_check/main.cpp" CONTENT "int main() { return 0; }\n")
-  add_executable(gaitkin_header_check ${_tus} "${CMAKE_CURRENT_BINARY_DIR}/header_check/main.cpp")
+  add_executable(gaitkin_header_check ${_tus} "${_inline_tu}"
+                 "${CMAKE_CURRENT_BINARY_DIR}/header_check/main.cpp")
   target_link_libraries(gaitkin_header_check PRIVATE gaitkin::gaitkin)
   gaitkin_project_options(gaitkin_header_check)
   # A compile-and-link check only: no optimisation, so the 60-odd translation units build quickly.

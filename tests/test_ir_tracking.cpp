@@ -37,7 +37,9 @@ constexpr int kFrames = 30;
 #endif
 // The end-to-end acceptance figure (>= 95 % tracked) is a property of a 30-frame recording with
 // a 4-frame occlusion; a shorter recording weighs the re-acquisition after the occlusion more
-// (12 frames: 92.9 %), so this one test keeps its 30 frames in the sanitizer build too.
+// (12 frames: 92.9 %). The test runs in the Release build only (scripts/test.sh's heavy
+// end-to-end tests; 25 s under the sanitizers): the tracker runs under them in the tests above,
+// and the recording's reader and writer in the DOMAINS.csv and PGM tests.
 constexpr int kEndToEndFrames = 30;
 
 // Figures of one tracking run against the renderer's truth.
@@ -475,6 +477,7 @@ TEST_CASE("larger skeleton errors: the toe never takes the ankle's markers", "[i
 }
 #endif
 
+#ifndef GAITKIN_SANITIZE_BUILD
 TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command line",
           "[ir][tracking][cli]") {
   // The recording format written to disk (PGM frames, frames.csv, skeleton.csv in metres),
@@ -535,6 +538,7 @@ TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command l
     CHECK((trial.point(f, sacr) - (sb + Eigen::Vector3d(0, -90, 90))).norm() < 1e-6);
   }
 }
+#endif
 
 TEST_CASE("one marker of a pair hidden: the landmark is NaN, never a guess", "[ir][tracking]") {
   // Only the first marker of LANK's pair is hidden for most of the walk; the lone second

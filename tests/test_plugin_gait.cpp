@@ -641,16 +641,21 @@ TEST_CASE("synthetic skeleton: every angle comes back, both sides, four walking 
   REQUIRE((r.progression.R_lab_progression - R_prog).cwiseAbs().maxCoeff() < 1e-15);
   double worst = 0;
   const char* axes[3] = {"_X", "_Y", "_Z"};
-  for (int f = 0; f < n; ++f)
-    for (int a = 0; a < kPigAngleCount; ++a)
-      for (int x = 0; x < 3; ++x) {
-        const double got = r.table.column(std::string(kPigAngleNames[a]) + axes[x])[f];
+  // Every sample must come back within 1e-9 deg; a miss is reported with its place (the
+  // message built only then: 26,000 samples, cheap enough for the sanitizer build).
+  for (int a = 0; a < kPigAngleCount; ++a)
+    for (int x = 0; x < 3; ++x) {
+      const std::vector<double>& column = r.table.column(std::string(kPigAngleNames[a]) + axes[x]);
+      for (int f = 0; f < n; ++f) {
+        const double got = column[static_cast<std::size_t>(f)];
         const double e = std::abs(wrap180(got - expected[f].expected[a][x]));
         worst = std::max(worst, e);
-        INFO("heading " << heading << " frame " << f << " " << kPigAngleNames[a] << axes[x]
-                        << ": got " << got << ", expected " << expected[f].expected[a][x]);
-        CHECK(e < 1e-9);
+        if (!(e < 1e-9))
+          FAIL_CHECK("heading " << heading << " frame " << f << " " << kPigAngleNames[a] << axes[x]
+                                << ": got " << got << ", expected " << expected[f].expected[a][x]);
       }
+    }
+  CHECK(worst < 1e-9);
   std::printf("-- synthetic skeleton (heading %g, offsets %d): max error %.1e deg\n", heading,
               static_cast<int>(offsets), worst);
 }

@@ -438,19 +438,25 @@ TEST_CASE("synthetic upper body: every angle and centre comes back, both sides, 
     pig_compute_upper_frame(model, data, s.mk, R_prog, s.R_pelvis);
     for (int a = 0; a < kPigUpperAngleCount; ++a)
       for (int x = 0; x < 3; ++x) {
+        // A miss is reported with its place; the message is built only then (31,000
+        // samples: cheap enough for the sanitizer build).
         const double e = std::abs(wrap180(data.angles_deg[a][x] - s.angles[a][x]));
         worst_deg = std::max(worst_deg, e);
-        INFO("heading " << heading << " frame " << k << " " << kPigUpperAngleNames[a] << kAxes[x]
-                        << ": got " << data.angles_deg[a][x] << ", expected " << s.angles[a][x]);
-        CHECK(e < 1e-9);
+        if (!(e < 1e-9))
+          FAIL_CHECK("heading " << heading << " frame " << k << " " << kPigUpperAngleNames[a]
+                                << kAxes[x] << ": got " << data.angles_deg[a][x] << ", expected "
+                                << s.angles[a][x]);
       }
     for (int c = 0; c < kPigUpperCentreCount; ++c) {
       const double e = (data.centres[c] - s.centres[c]).norm();
       worst_mm = std::max(worst_mm, e);
-      INFO(kPigUpperCentreNames[c]);
-      CHECK(e < 1e-9);
+      if (!(e < 1e-9))
+        FAIL_CHECK("heading " << heading << " frame " << k << " " << kPigUpperCentreNames[c] << ": "
+                              << e << " mm off");
     }
   }
+  CHECK(worst_deg < 1e-9);
+  CHECK(worst_mm < 1e-9);
   std::printf("-- synthetic upper body (heading %g): max error %.1e deg, %.1e mm\n", heading,
               worst_deg, worst_mm);
 }

@@ -6,7 +6,10 @@
 #include <cstdio>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
 #include "gaitkin/version.hpp"
 
@@ -46,8 +49,9 @@ struct AnglesOptions {
 /// What the executable and the gom module must agree on before one calls the other.
 inline std::string gom_module_abi() {
   char buf[128];
-  std::snprintf(buf, sizeof buf, "gaitkin %s options %zu trial %zu string %zu", version_string(),
-                sizeof(AnglesOptions), sizeof(Trial), sizeof(std::string));
+  std::snprintf(buf, sizeof buf, "gaitkin %s options %zu trial %zu string %zu table %zu",
+                version_string(), sizeof(AnglesOptions), sizeof(Trial), sizeof(std::string),
+                sizeof(Table));
   return buf;
 }
 
@@ -57,5 +61,17 @@ using GomModuleRun = int (*)(const AnglesOptions* options, const Trial* trial,
                              const std::string* command_line, std::string* error);
 /// The gom module's `gaitkin_cli_gom_abi`: its gom_module_abi().
 using GomModuleAbi = const char* (*)();
+
+/// Global optimisation of the Plug-in-Gait lower body on one trial, as `gaitkin report
+/// --method gom` shows it: the angles by Plug-in-Gait's names, and per model marker the RMS of
+/// its residual distance (mm) over the frames where it was seen and the frame solved.
+struct GomPigAngles {
+  Table table;
+  std::vector<std::pair<std::string, double>> marker_rms_mm;
+  std::size_t unsolved_frames = 0;
+};
+/// The gom module's `gaitkin_cli_gom_pig`: fills *out; 0, 1 or 2 as GomModuleRun.
+using GomModulePig = int (*)(const AnglesOptions* options, const Trial* trial, GomPigAngles* out,
+                             std::string* error);
 
 }  // namespace gaitkin::cli

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,47 @@ struct ProgressBar {
   }
 };
 
+// The Plug-in-Gait lower body calibrated on --static, with the trial's progression frame
+// (decided before the solve: a contradicted vertical stops here) and the solver's start.
+struct PigGomSetup {
+  gom::PigGomModel pig;
+  PigProgression prog;
+  std::vector<double> initial_q;
+};
+
+PigGomSetup pig_gom_setup(const AnglesOptions& a, const Trial& trial, gom::Method method,
+                          bool quiet) {
+  LabVerticalOptions vertical;
+  vertical.stated = stated_up(a.up);
+  vertical.prefix = marker_prefix(a, trial);
+  PigProgression prog =
+      pig_progression(trial, pig_find_markers(trial, vertical.prefix), 800.0, vertical);
+  if (!quiet) report_vertical(prog.vertical);
+  gom::PigGomOptions po;
+  po.knee = gom::joint_type_from_string(a.knee);
+  po.ankle = gom::joint_type_from_string(a.ankle);  // the executable checked the pair
+  po.heel = !a.no_heel;
+  po.subject_prefix = marker_prefix(a, trial);
+  const AnglesSubject subject = angles_subject(a, trial, quiet);
+  if (!subject.static_trial)
+    throw UsageError("--method gom needs --static STATIC.c3d to calibrate the Plug-in-Gait model");
+  const PigModel pig_model(subject.measurements);
+  if (!quiet) report_defaults(pig_model);
+  PigGomSetup s{gom::pig_gom_calibrate(pig_model, *subject.static_trial, po), std::move(prog), {}};
+  double spread = 0;
+  for (double m : s.pig.marker_spread_mm) spread = std::max(spread, m);
+  if (!quiet)
+    std::fprintf(stderr,
+                 "gom model: Plug-in-Gait lower body, %s knees, %s ankles, %zu markers, %d "
+                 "coordinates, calibrated on %zu static frames (marker spread up to %.2f mm)\n",
+                 to_string(po.knee).c_str(), to_string(po.ankle).c_str(),
+                 s.pig.model.marker_count(), s.pig.model.dof_count(), s.pig.static_frames_used,
+                 spread);
+  if (method != gom::Method::Segment)
+    s.initial_q = gom::pig_gom_initial_q(s.pig, trial, po.subject_prefix);
+  return s;
+}
+
 int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   const std::string& trial_path = a.trial;
   const std::string& out_path = a.out;
@@ -52,34 +94,13 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   opt.progress = bar;
 
   // The model: a user's, or the Plug-in-Gait lower body calibrated on --static.
-  std::optional<gom::PigGomModel> pig;
-  std::vector<double> initial_q;
-  std::optional<PigProgression> prog;  // before the solve: a contradicted vertical stops here
-  if (!user_model) {
-    LabVerticalOptions vertical;
-    vertical.stated = stated_up(a.up);
-    vertical.prefix = marker_prefix(a, trial);
-    prog = pig_progression(trial, pig_find_markers(trial, vertical.prefix), 800.0, vertical);
-    report_vertical(prog->vertical);
-    gom::PigGomOptions po;
-    po.knee = gom::joint_type_from_string(a.knee);
-    po.ankle = gom::joint_type_from_string(a.ankle);  // the executable checked the pair
-    po.heel = !a.no_heel;
-    po.subject_prefix = marker_prefix(a, trial);
-    const AnglesSubject subject = angles_subject(a, trial);
-    const PigModel pig_model(subject.measurements);
-    report_defaults(pig_model);
-    pig = gom::pig_gom_calibrate(pig_model, *subject.static_trial, po);
-    double spread = 0;
-    for (double s : pig->marker_spread_mm) spread = std::max(spread, s);
-    std::fprintf(stderr,
-                 "gom model: Plug-in-Gait lower body, %s knees, %s ankles, %zu markers, %d "
-                 "coordinates, calibrated on %zu static frames (marker spread up to %.2f mm)\n",
-                 to_string(po.knee).c_str(), to_string(po.ankle).c_str(), pig->model.marker_count(),
-                 pig->model.dof_count(), pig->static_frames_used, spread);
-    if (opt.method != gom::Method::Segment)
-      initial_q = gom::pig_gom_initial_q(*pig, trial, po.subject_prefix);
-  }
+  std::optional<PigGomSetup> setup;
+  if (!user_model) setup = pig_gom_setup(a, trial, opt.method, false);
+  const std::optional<gom::PigGomModel> pig =
+      setup ? std::optional<gom::PigGomModel>(setup->pig) : std::nullopt;
+  const std::vector<double> initial_q = setup ? setup->initial_q : std::vector<double>{};
+  const std::optional<PigProgression> prog =
+      setup ? std::optional<PigProgression>(setup->prog) : std::nullopt;
   const gom::Model model = user_model ? io::read_model_json(a.model) : pig->model;
   // A model marker the trial lacks is missing in every frame: say so rather than solve quietly
   // without it (a static trial with LPSI/RPSI and a movement trial with SACR only, say).
@@ -131,10 +152,39 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   return 0;
 }
 
+// `gaitkin report --method gom`: the Plug-in-Gait lower body by global optimisation, quiet,
+// with each model marker's residual RMS.
+GomPigAngles gom_pig_angles(const AnglesOptions& a, const Trial& trial) {
+  gom::BatchOptions opt;
+  opt.threads = a.threads;
+  const PigGomSetup s = pig_gom_setup(a, trial, opt.method, true);
+  const gom::TrialResult r = gom::solve_trial(s.pig.model, trial, opt, s.initial_q);
+  GomPigAngles out;
+  out.table = gom::pig_gom_table(s.pig, r, trial, s.prog.R_lab_progression);
+  for (std::size_t m = 0; m < r.marker_count; ++m) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t f = 0; f < r.frame_count; ++f) {
+      const double d = r.marker_residual(f, m);
+      if (std::isfinite(d)) {
+        sum += d * d;
+        ++n;
+      }
+    }
+    out.marker_rms_mm.emplace_back(
+        s.pig.model.markers()[m].name,
+        n ? std::sqrt(sum / static_cast<double>(n)) : std::numeric_limits<double>::quiet_NaN());
+  }
+  for (const gom::FrameSummary& f : r.frames)
+    out.unsolved_frames +=
+        f.status == gom::SolveStatus::TooFewMarkers || f.status == gom::SolveStatus::Failed;
+  return out;
+}
+
 }  // namespace
 }  // namespace gaitkin::cli
 
-// The module's two entry points (the only symbols it exports), looked up by gom_module.cpp.
+// The module's three entry points (the only symbols it exports), looked up by gom_module.cpp.
 extern "C" __attribute__((visibility("default"))) const char* gaitkin_cli_gom_abi() {
   static const std::string abi = gaitkin::cli::gom_module_abi();
   return abi.c_str();
@@ -146,6 +196,24 @@ extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_run(
   try {
     gaitkin::cli::set_command_line(*command_line);
     return gaitkin::cli::run_angles_gom(*options, *trial);
+  } catch (const gaitkin::cli::UsageError& e) {
+    *error = e.what();
+    return 2;
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return 1;
+  } catch (...) {
+    *error = "unknown error in the gom module";
+    return 1;
+  }
+}
+
+extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_pig(
+    const gaitkin::cli::AnglesOptions* options, const gaitkin::Trial* trial,
+    gaitkin::cli::GomPigAngles* out, std::string* error) {
+  try {
+    *out = gaitkin::cli::gom_pig_angles(*options, *trial);
+    return 0;
   } catch (const gaitkin::cli::UsageError& e) {
     *error = e.what();
     return 2;

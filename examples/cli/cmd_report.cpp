@@ -24,7 +24,8 @@ namespace {
 struct ReportOptions {
   std::vector<std::string> trials;
   std::string subject, static_path, norms, out, up, prefix, title = "Gait analysis report";
-  std::string curves = "cycles";
+  std::string curves = "cycles", method = "pig";
+  int threads = 1;
   long fill_gaps = 0, points = 51;
   bool kinetics = false, anonymise = false;
 };
@@ -53,12 +54,25 @@ int run_report(const ReportOptions& o) {
   for (const std::string& t : o.trials)
     if (t == o.out)
       throw UsageError("--out is one of the trials; gaitkin never overwrites its input");
+  const bool gom = o.method == "gom";
+  if (gom && o.static_path.empty())
+    throw UsageError("--method gom needs --static STATIC.c3d to calibrate the Plug-in-Gait model");
+  if (gom && o.kinetics)
+    throw UsageError(
+        "--kinetics goes with --method pig (the kinetics use Plug-in-Gait's segments)");
+#ifndef GAITKIN_CLI_HAVE_GOM
+  if (gom)
+    throw UsageError("--method gom needs gaitkin built with Ceres (gaitkin::gom was not found)");
+#endif
   io::ReportData d;
   d.title = o.title;
   d.subject = o.anonymise ? "(anonymised)" : o.subject;
   d.anonymised = o.anonymise;
   if (!o.anonymise) d.command_line = command_line();
   d.curves = o.curves == "mean-sd" ? io::ReportCurves::MeanSd : io::ReportCurves::Cycles;
+  d.method = gom ? "global optimisation with joint constraints (Lu & O'Connor 1999) of the "
+                   "Plug-in-Gait lower body"
+                 : "Plug-in-Gait";
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
@@ -93,7 +107,31 @@ int run_report(const ReportOptions& o) {
     po.up = o.up;
     po.body = PigBody::Full;
     po.kinetics = o.kinetics;
-    const PigTrialResult r = pig_of_trial(path, trial, po, &rt.notes);
+    PigTrialResult r;
+#ifdef GAITKIN_CLI_HAVE_GOM
+    if (gom) {
+      AnglesOptions a;
+      a.trial = path;
+      a.subject = o.subject;
+      a.static_path = o.static_path;
+      a.up = o.up;
+      a.method = "gom";
+      a.threads = o.threads;
+      if (!o.prefix.empty()) {
+        a.prefix = o.prefix;
+        a.given.insert("--prefix");
+      }
+      GomPigAngles g = gom_pig_angles_module(a, trial);
+      r.table = std::move(g.table);
+      rt.marker_residual_rms_mm = std::move(g.marker_rms_mm);
+      if (g.unsolved_frames)
+        rt.notes.push_back(std::to_string(g.unsolved_frames) +
+                           " frames unsolved (too few markers)");
+    } else
+#endif
+    {
+      r = pig_of_trial(path, trial, po, &rt.notes);
+    }
     std::vector<std::size_t> cols, lower;
     for (std::size_t c = 0; c < r.table.column_count(); ++c) {
       const std::string& n = r.table.names[c];
@@ -157,7 +195,8 @@ Command add_report(CLI::App& app) {
   CLI::App* sub = add_command(
       app, "report", "a visit's trials as one self-contained HTML report",
       "gaitkin report TRIAL... [--subject S.vsk] [--static STATIC.c3d] [--norms norms.json]\n"
-      "                      [--kinetics] [--curves cycles|mean-sd] [--anonymise]\n"
+      "                      [--method pig|gom] [--threads N] [--kinetics]\n"
+      "                      [--curves cycles|mean-sd] [--anonymise]\n"
       "                      [--fill-gaps MAXFRAMES] [--points N] [--title TEXT] -o report.html",
       "One HTML page (inline SVG and CSS: it opens anywhere, prints to A4) for the trials of a\n"
       "visit: the kinematics in the clinical layout against the normal band (the kinetics\n"
@@ -179,6 +218,14 @@ Command add_report(CLI::App& app) {
       ->type_name("N")
       ->check(whole_number(2, 1001));
   sub->add_option("--title", o->title, "the report's title")->type_name("TEXT");
+  sub->add_option("--method", o->method,
+                  "pig: Plug-in-Gait (default); gom: global optimisation of the Plug-in-Gait\n"
+                  "lower body calibrated on --static, each marker's residual in the data quality")
+      ->type_name("pig|gom")
+      ->check(one_of({"pig", "gom"}));
+  sub->add_option("--threads", o->threads, "threads of the --method gom solve (default 1)")
+      ->type_name("N")
+      ->check(whole_number(1, 256));
   sub->add_flag("--kinetics", o->kinetics,
                 "joint moments and powers from the force plates (cycles that struck a plate)");
   sub->add_option("--curves", o->curves,

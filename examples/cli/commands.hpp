@@ -104,6 +104,10 @@ std::vector<ManifestRow> read_manifest(const std::string& path);
 /// `gaitkin angles TRIAL --method gom|segment`: loads the gom module and runs it on the
 /// (pre-processed) trial (gom_module.cpp).
 int run_angles_gom_module(const AnglesOptions& o, const Trial& trial);
+/// Global optimisation of the Plug-in-Gait lower body (`--method gom` of `gaitkin report`):
+/// loads the gom module and runs its `gaitkin_cli_gom_pig` (gom_module.cpp); `o` needs
+/// --static (and the subject), as `gaitkin angles --method gom`.
+GomPigAngles gom_pig_angles_module(const AnglesOptions& o, const Trial& trial);
 
 // ---- common.cpp: compiled into the executable and into the gom module ----------------------
 

@@ -159,3 +159,26 @@ def test_ctrl_c_stops_a_long_solve(clean, threads):
     word, done, total = run.stdout.split()
     assert word == "interrupted"
     assert int(total) == 100000 and 100 <= int(done) < int(total) // 10
+
+
+def test_the_reports_marker_residuals_are_the_solves(vicon, cli, tmp_path, movement):
+    # gaitkin report --method gom lists each model marker's residual RMS (mm, one decimal) in
+    # its data quality; the same solve here, its residuals aggregated by numpy.
+    html = tmp_path / "report.html"
+    subprocess.run([cli, "report", str(vicon / "Movement_trial.c3d"), "--subject",
+                    str(vicon / "Test.vsk"), "--static", str(vicon / "Static_trial.c3d"),
+                    "--method", "gom", "-o", str(html)], check=True, capture_output=True)
+    text = html.read_text()
+    assert "global optimisation with joint constraints" in text
+    static = gaitkin.read_trial(str(vicon / "Static_trial.c3d"))
+    pgm = gom.plugin_gait_model(static, str(vicon / "Test.vsk"))
+    r = gom.solve(pgm, movement)
+    res = r["marker_residuals_mm"]
+    cell = text[text.index("marker residuals, RMS (mm)"):]
+    checked = 0
+    for k, name in enumerate(pgm.model.marker_names):
+        seen = res[:, k][np.isfinite(res[:, k])]
+        rms = np.sqrt(np.mean(seen ** 2))
+        assert f"{name} {rms:.1f}; " in cell, (name, rms)
+        checked += 1
+    assert checked == 16

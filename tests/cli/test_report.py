@@ -216,3 +216,33 @@ def test_a_trial_without_gait_cycles_is_a_warning_not_a_silent_empty_page(tmp_pa
                 tmp_path / "static.html")
     assert "warning:" in r.stderr and "no gait cycle" in r.stderr
     assert "no gait cycle: no curves" in (tmp_path / "static.html").read_text()
+
+
+def test_global_optimisation_reports_its_angles_and_marker_residuals(tmp_path):
+    # --method gom: the Plug-in-Gait lower body by global optimisation (the angles `gaitkin
+    # angles --method gom` writes, so the GPS is theirs), each model marker's residual RMS in
+    # the data quality (their values against the library's solve: python/tests/test_gom.py).
+    d = tmp_path
+    gaitkin("norms", "build", *CONTROLS, "-o", d / "norms.json")
+    common = ["--subject", VICON / "Test.vsk", "--static", VICON / "Static_trial.c3d"]
+    r = gaitkin("report", VICON / "Movement_trial.c3d", *common, "--method", "gom", "--norms",
+                d / "norms.json", "-o", d / "gom.html")
+    html = (d / "gom.html").read_text()
+    assert "marker residuals, RMS (mm)" in html
+    quality = html[html.index('id="quality"'):]
+    for marker in ("LASI", "RASI", "LKNE", "RANK", "LTOE"):
+        assert re.search(marker + r" \d+\.\d; ", quality), marker
+    assert 'id="upper-body"' not in html  # the gom model is the lower body only
+    gaitkin("angles", VICON / "Movement_trial.c3d", *common, "--method", "gom", "-o", d / "g.csv")
+    gaitkin("cycles", d / "g.csv", "--trial", VICON / "Movement_trial.c3d", "-o", d / "c.csv",
+            "--summary", d / "s.json", "--norms", d / "norms.json")
+    gps = json.loads((d / "s.json").read_text())["scores"]["gps"]["overall"]
+    assert f"GPS {gps:.2f} deg" in html
+    # What --method gom refuses.
+    bad = gaitkin("report", VICON / "Movement_trial.c3d", "--subject", VICON / "Test.vsk",
+                  "--method", "gom", "-o", d / "x.html", check=False)
+    assert bad.returncode == 2 and "--static" in bad.stderr
+    bad = gaitkin("report", VICON / "Movement_trial.c3d", *common, "--method", "gom",
+                  "--kinetics", "-o", d / "x.html", check=False)
+    assert bad.returncode == 2 and "--kinetics" in bad.stderr
+    assert not (d / "x.html").exists()

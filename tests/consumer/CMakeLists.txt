@@ -13,3 +13,9 @@ endif()
 add_executable(consumer main.cpp)
 target_compile_features(consumer PRIVATE cxx_std_17)
 target_link_libraries(consumer PRIVATE gaitkin::gaitkin)
+# The installed package's consumer includes the umbrella (every installed header must be
+# there); the source tree's includes only what it uses (the header check compiles the
+# umbrella already, and its 15 s are the test run's).
+if(GAITKIN_CONSUMER_MODE STREQUAL "find_package")
+  target_compile_definitions(consumer PRIVATE GAITKIN_CONSUMER_UMBRELLA=1)
+endif()

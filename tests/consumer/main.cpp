@@ -1,5 +1,10 @@
 // Consumer check: 30 deg of pure flexion about Y must decompose to (30, 0, 0) in YXZ.
+#ifdef GAITKIN_CONSUMER_UMBRELLA
 #include <gaitkin/gaitkin.hpp>
+#else
+#include <gaitkin/rotation.hpp>
+#include <gaitkin/version.hpp>
+#endif
 
 #include <cmath>
 #include <cstdio>

@@ -46,6 +46,8 @@ struct ReportTrial {
   std::vector<std::tuple<std::string, std::size_t, std::size_t>> gaps;
   std::size_t frames_without_angles = 0;  ///< frames where a lower-body angle is NaN
   std::vector<std::string> notes;         ///< what was left out of this trial and why
+  /// With global optimisation: per model marker, the RMS of its residual distance (mm)
+  std::vector<std::pair<std::string, double>> marker_residual_rms_mm;
 };
 
 /// How the cycles of a side are drawn.
@@ -62,6 +64,7 @@ struct ReportData {
   std::string command_line;  ///< the exact command line (empty: not shown)
   bool anonymised = false;   ///< the subject's name and file paths were left out
   ReportCurves curves = ReportCurves::Cycles;
+  std::string method = "Plug-in-Gait";  ///< how the angles were computed (named in the header)
   std::size_t points = 51;
   std::vector<ReportTrial> trials;
   std::optional<Norms> norms;
@@ -351,7 +354,7 @@ inline std::string report_html(const ReportData& d) {
     << ". Trials: " << d.trials.size() << " (";
   for (std::size_t i = 0; i < d.trials.size(); ++i)
     o << (i ? ", " : "") << html_escape(d.trials[i].name);
-  o << "). Normative data: "
+  o << "). Angles: " << html_escape(d.method) << ". Normative data: "
     << (d.norms ? html_escape(d.norms->source) + " (" + std::to_string(d.norms->cycles) +
                       " cycles of " + std::to_string(d.norms->subjects) + " subjects)"
                 : std::string("none given"))
@@ -484,8 +487,11 @@ inline std::string report_html(const ReportData& d) {
 
   // Data quality.
   o << "<section id=\"quality\">\n<h2>Data quality</h2>\n<table>\n<tr><th>trial</th><th>frames"
-       "</th><th>cycles (L/R)</th><th>frames without angles</th><th>markers with gaps</th>"
-       "<th>notes</th></tr>\n";
+       "</th><th>cycles (L/R)</th><th>frames without angles</th><th>markers with gaps</th>";
+  bool residuals = false;
+  for (const ReportTrial& t : d.trials) residuals = residuals || !t.marker_residual_rms_mm.empty();
+  if (residuals) o << "<th>marker residuals, RMS (mm)</th>";
+  o << "<th>notes</th></tr>\n";
   for (const ReportTrial& t : d.trials) {
     std::string gaps;
     for (const auto& [label, missing, filled] : t.gaps)
@@ -494,6 +500,11 @@ inline std::string report_html(const ReportData& d) {
     o << "<tr><td>" << html_escape(t.name) << "</td><td>" << t.frames << "</td><td>"
       << t.cycles[0].cycles.size() << " / " << t.cycles[1].cycles.size() << "</td><td>"
       << t.frames_without_angles << "</td><td>" << (gaps.empty() ? "none" : gaps) << "</td><td>";
+    if (residuals) {
+      for (const auto& [marker, rms] : t.marker_residual_rms_mm)
+        o << html_escape(marker) << " " << fixed(rms, 1) << "; ";
+      o << "</td><td>";
+    }
     for (const std::string& n : t.notes) o << html_escape(n) << "; ";
     o << "</td></tr>\n";
   }
