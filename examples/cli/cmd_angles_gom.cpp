@@ -190,12 +190,13 @@ extern "C" __attribute__((visibility("default"))) const char* gaitkin_cli_gom_ab
   return abi.c_str();
 }
 
-extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_run(
-    const gaitkin::cli::AnglesOptions* options, const gaitkin::Trial* trial,
-    const std::string* command_line, std::string* error) {
+namespace {
+// An entry point's body behind the module boundary, which no exception may cross: 0, or 2
+// for a usage error and 1 for any other, with the message in *error.
+template <typename Body>
+int guarded(std::string* error, Body&& body) {
   try {
-    gaitkin::cli::set_command_line(*command_line);
-    return gaitkin::cli::run_angles_gom(*options, *trial);
+    return body();
   } catch (const gaitkin::cli::UsageError& e) {
     *error = e.what();
     return 2;
@@ -207,21 +208,22 @@ extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_run(
     return 1;
   }
 }
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_run(
+    const gaitkin::cli::AnglesOptions* options, const gaitkin::Trial* trial,
+    const std::string* command_line, std::string* error) {
+  return guarded(error, [&] {
+    gaitkin::cli::set_command_line(*command_line);
+    return gaitkin::cli::run_angles_gom(*options, *trial);
+  });
+}
 
 extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_pig(
     const gaitkin::cli::AnglesOptions* options, const gaitkin::Trial* trial,
     gaitkin::cli::GomPigAngles* out, std::string* error) {
-  try {
+  return guarded(error, [&] {
     *out = gaitkin::cli::gom_pig_angles(*options, *trial);
     return 0;
-  } catch (const gaitkin::cli::UsageError& e) {
-    *error = e.what();
-    return 2;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return 1;
-  } catch (...) {
-    *error = "unknown error in the gom module";
-    return 1;
-  }
+  });
 }
