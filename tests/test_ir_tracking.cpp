@@ -76,6 +76,18 @@ struct Figures {
   }
 };
 
+// The issue's acceptance for one tracking run: at least 95 % of the visible landmark-frames
+// tracked, mean 3-D error within 3 mm, no label swap, no estimate beyond 25 mm of its truth,
+// and NaN in each of the `occluded` occluded landmark-frames.
+void check_acceptance(const Figures& g, int occluded) {
+  CHECK(g.rate() >= 0.95);
+  CHECK(g.mean() <= 3.0);
+  CHECK(g.swaps == 0);
+  CHECK(g.false_positive == 0);
+  CHECK(g.occluded == occluded);
+  CHECK(g.occluded_nan == occluded);
+}
+
 // The frames of a synthetic walk, rendered once and shared by the runs below.
 std::vector<gaitkin::RenderedKinectFrame> render_walk(const gaitkin::KinectWalkOptions& ro,
                                                       int frames) {
@@ -405,12 +417,7 @@ TEST_CASE("tracking a synthetic walk: gaitkin's default against the thesis's met
   INFO("gaitkin: tracked " << g.tracked << "/" << g.visible << ", mean " << g.mean() << " mm, max "
                            << g.err_max << " mm, swaps " << g.swaps << ", wrong "
                            << g.false_positive);
-  CHECK(g.rate() >= 0.95);
-  CHECK(g.mean() <= 3.0);
-  CHECK(g.swaps == 0);
-  CHECK(g.false_positive == 0);
-  CHECK(g.occluded == 3);
-  CHECK(g.occluded_nan == g.occluded);
+  check_acceptance(g, 3);
   // The thesis's method on the same frames: its opening erases 2-3 px markers and its
   // joint-centred pixel domains miss lateral landmarks; it tracks clearly less.
   const Figures t =
@@ -458,12 +465,7 @@ TEST_CASE("larger skeleton errors: the toe never takes the ankle's markers", "[i
     const Figures g = run(gaitkin::gaitkin_human_marker_set(), {}, walk);
     INFO(c.error_mm << " mm, seed " << c.seed << ": tracked " << g.tracked << "/" << g.visible
                     << ", mean " << g.mean() << " mm, swaps " << g.swaps);
-    CHECK(g.rate() >= 0.95);
-    CHECK(g.mean() <= 3.0);
-    CHECK(g.swaps == 0);
-    CHECK(g.false_positive == 0);
-    CHECK(g.occluded == 3);
-    CHECK(g.occluded_nan == g.occluded);
+    check_acceptance(g, 3);
     // The order follows the walking direction: told wrongly that the subject walks away,
     // the tracker must put each toe behind its ankle, and the two swap labels (which is why
     // `gaitkin kinect --walking` has to be right).
@@ -525,12 +527,7 @@ TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command l
     }
   INFO("end to end: tracked " << fig.tracked << "/" << fig.visible << ", mean " << fig.mean()
                               << " mm, max " << fig.err_max << " mm");
-  CHECK(fig.rate() >= 0.95);
-  CHECK(fig.mean() <= 3.0);
-  CHECK(fig.swaps == 0);
-  CHECK(fig.false_positive == 0);
-  CHECK(fig.occluded == 3);
-  CHECK(fig.occluded_nan == 3);
+  check_acceptance(fig, 3);
   // SACR: D behind and above SpineBase, in every frame with a SpineBase.
   const std::size_t sacr = trial.index_of("SACR");
   for (std::size_t f = 0; f < truth.size(); ++f) {
