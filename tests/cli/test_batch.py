@@ -192,8 +192,29 @@ def test_a_killed_batch_resumes_to_the_same_database(tmp_path):
     assert content(tmp_path / "killed.sqlite") == content(tmp_path / "fresh51.sqlite")
 
 
+def shard_of(path, n):
+    """The shard index gaitkin batch gives a trial path (docs/batch.md): FNV-1a 64 over the
+    path's bytes and a closing zero, 8-byte little-endian words first, then byte by byte."""
+    b, h, i = str(path).encode() + b"\0", 14695981039346656037, 0
+    for i in range(0, len(b) - len(b) % 8, 8):
+        h = ((h ^ int.from_bytes(b[i:i + 8], "little")) * 1099511628211) % 2**64
+    for c in b[len(b) - len(b) % 8:]:
+        h = ((h ^ c) * 1099511628211) % 2**64
+    return h % n
+
+
 def test_shards_merged_equal_one_run_and_gnu_parallel_runs_them(tmp_path):
+    # Five trials whose paths fall in both shards: the names depend on pytest's folder, so
+    # copies are added until each shard has one (by the rule above, checked against the
+    # shards' contents below), instead of hoping five land on both sides.
     trials = copies(tmp_path / "trials", 5)
+    k = 5
+    while len({shard_of(t, 2) for t in trials}) < 2:
+        extra = tmp_path / "trials" / f"walk{k:02d}.c3d"
+        shutil.copyfile(VICON / "Movement_trial.c3d", extra)
+        trials[0].unlink()
+        trials = trials[1:] + [extra]
+        k += 1
     write_manifest(tmp_path / "m.csv",
                    [[t, VICON / "Test.vsk", "", f"V{i % 2}", "c", i] for i, t in enumerate(trials)])
     gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "one.sqlite")
@@ -201,6 +222,7 @@ def test_shards_merged_equal_one_run_and_gnu_parallel_runs_them(tmp_path):
         gaitkin("batch", tmp_path / "m.csv", "--shard", f"{i}/2", "-o", tmp_path / f"s{i}.sqlite")
     sizes = [sqlite3.connect(tmp_path / f"s{i}.sqlite").execute(
         "SELECT COUNT(*) FROM trials").fetchone()[0] for i in (1, 2)]
+    assert sizes == [sum(shard_of(t, 2) == i for t in trials) for i in (0, 1)]
     assert sum(sizes) == 5 and min(sizes) > 0
     gaitkin("batch", "merge", tmp_path / "s1.sqlite", tmp_path / "s2.sqlite", "-o",
             tmp_path / "merged.sqlite")
