@@ -575,10 +575,20 @@ class Progress {
 
 // ---- the run -----------------------------------------------------------------------------------
 
+// The shard of a trial path: FNV-1a of the path, mixed by MurmurHash3's 64-bit finaliser
+// before the modulo. FNV-1a's low bits are poor (bit 0 is the parity of the inputs' low
+// bits, since the prime is odd), so `h % 2` put every walk00..walk04 of one folder in the same
+// shard; the finaliser spreads every bit over the low ones.
 std::size_t shard_of(const std::string& path, std::size_t n) {
   Fnv1a f;
   f.add(path);
-  return static_cast<std::size_t>(f.h % n);
+  std::uint64_t h = f.h;
+  h ^= h >> 33;
+  h *= 0xff51afd7ed558ccdull;
+  h ^= h >> 33;
+  h *= 0xc4ceb9fe1a85ec53ull;
+  h ^= h >> 33;
+  return static_cast<std::size_t>(h % n);
 }
 
 int run_batch(BatchOptions o) {
