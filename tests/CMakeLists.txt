@@ -101,6 +101,7 @@ if(GAITKIN_HAVE_CERES)
     gaitkin_add_test(test_plugin_gait_jet test_plugin_gait_jet.cpp LIBS gaitkin::gom)
   endif()
   gaitkin_add_test(test_gom test_gom.cpp LIBS gaitkin::gom gaitkin::io)
+  gaitkin_add_test(test_gom_smooth test_gom_smooth.cpp LIBS gaitkin::gom gaitkin::io)
   # The Plug-in-Gait model on gom: in the Release pass only (its sanitizer build cost 60 s of
   # CPU and 15 s of test time, and kept the run under 15 min by too little); the solver it
   # drives runs under the sanitizers in test_gom, the Plug-in-Gait kernel in test_plugin_gait.

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 
 #include "gaitkin/signal/filter.hpp"
 
@@ -145,4 +146,33 @@ TEST_CASE("gaps are filtered run by run without smearing", "[filter][gaps]") {
   const std::vector<double> dropped = gaitkin::filter_runs(sos, g, gaitkin::ShortRunPolicy::Drop);
   CHECK(std::isnan(dropped[200]));
   for (std::size_t i = 0; i < 100; ++i) CHECK(std::isfinite(dropped[i]));
+}
+
+TEST_CASE("Winter's residual analysis: the noise level and a cut-off above the signal",
+          "[filter][residual_analysis]") {
+  // White noise of RMS 0.5 on two sinusoids (1 and 3 Hz, amplitude 10) at 100 Hz. The line's
+  // intercept estimates the noise RMS; the cut-off where the residual falls to it lies above
+  // the signal's 3 Hz and well below the candidates' top (20 Hz).
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.5);
+  std::vector<double> x(2000), pure(2000);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double t = static_cast<double>(i) / 100.0;
+    x[i] = 10.0 * std::sin(2 * M_PI * t) + 10.0 * std::sin(2 * M_PI * 3 * t + 1.0) + noise(rng);
+  }
+  const gaitkin::ResidualAnalysis r = gaitkin::residual_analysis(x, 100.0);
+  CHECK(r.noise_rms == Approx(0.5).epsilon(0.1));
+  CHECK(r.cutoff_hz > 3.0);
+  CHECK(r.cutoff_hz < 8.0);
+  // Noise alone: the intercept is the noise's RMS; a NaN gap is left out, not smeared.
+  for (double& v : x) v = noise(rng);
+  x[700] = std::nan("");
+  const gaitkin::ResidualAnalysis n = gaitkin::residual_analysis(x, 100.0);
+  CHECK(n.noise_rms == Approx(0.5).epsilon(0.1));
+  CHECK_THROWS_AS(gaitkin::residual_analysis(x, 0.0), gaitkin::InvalidArgument);
+  gaitkin::ResidualAnalysisOptions bad;
+  bad.line_from = 1.0;
+  CHECK_THROWS_AS(gaitkin::residual_analysis(x, 100.0, bad), gaitkin::InvalidArgument);
+  CHECK_THROWS_AS(gaitkin::residual_analysis(std::vector<double>(5, 1.0), 100.0),
+                  gaitkin::InvalidArgument);
 }

@@ -10,4 +10,5 @@
 #include "gaitkin/gom/model.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
 #include "gaitkin/gom/residuals.hpp"
+#include "gaitkin/gom/smooth.hpp"
 #include "gaitkin/gom/solve.hpp"

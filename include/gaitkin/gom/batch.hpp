@@ -89,6 +89,31 @@ struct TrialResult {
   }
 };
 
+namespace detail {
+/// Runs `work` on min(threads, jobs) threads (threads 0: the core count), the calling thread
+/// one of them; `work` takes its jobs from a shared counter until none is left. A thread the
+/// system refuses to create (std::system_error) only means fewer workers: the ones running,
+/// this thread included, do every job; no joinable thread is ever destroyed (which would call
+/// std::terminate).
+template <typename Work>
+void run_workers(int threads, std::size_t jobs, Work& work) {
+  std::size_t n = threads == 0 ? std::max(1u, std::thread::hardware_concurrency())
+                               : static_cast<std::size_t>(threads);
+  n = std::max<std::size_t>(1, std::min(n, jobs));
+  std::vector<std::thread> pool;
+  pool.reserve(n - 1);
+  for (std::size_t t = 1; t < n; ++t) {
+    try {
+      pool.emplace_back(std::ref(work));
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  work();
+  for (std::thread& t : pool) t.join();
+}
+}  // namespace detail
+
 /// Solves every frame of markers in model order (`markers_lab`: frames x markers x 3,
 /// row-major, mm, NaN = missing; the frame count is its size / (3 x markers), e.g.
 /// trial_markers()). See the file comment for chunks, warm starts and threads.
@@ -181,28 +206,7 @@ inline TrialResult solve_frames(const Model& model, const std::vector<double>& m
       next = chunks;
     }
   };
-  std::size_t threads = opt.threads == 0 ? std::max(1u, std::thread::hardware_concurrency())
-                                         : static_cast<std::size_t>(opt.threads);
-  threads = std::max<std::size_t>(1, std::min(threads, chunks));
-  if (threads == 1) {
-    work();
-  } else {
-    // The calling thread is one of the workers. A thread the system refuses to create
-    // (std::system_error) only means fewer workers: the chunks are shared through `next`, so
-    // the ones running, this thread included, solve every frame; no joinable thread is ever
-    // destroyed (which would call std::terminate).
-    std::vector<std::thread> pool;
-    pool.reserve(threads - 1);
-    for (std::size_t t = 1; t < threads; ++t) {
-      try {
-        pool.emplace_back(work);
-      } catch (const std::system_error&) {
-        break;
-      }
-    }
-    work();
-    for (std::thread& t : pool) t.join();
-  }
+  detail::run_workers(opt.threads, chunks, work);
   if (error) std::rethrow_exception(error);
   return r;
 }

@@ -101,6 +101,26 @@ inline double evaluate(const Model& model, Data& d, const double* q, SegmentFram
   return 0.5 * cost;
 }
 
+/// The weighted Jacobian of marker `m` at the state in `d`: column a (3 values at cols + 3 a)
+/// is sqrt(w_m) d p_m / d q_k for the a-th coordinate k of the marker's chain
+/// (Model::chain_dofs()), which it returns.
+inline const std::vector<int>& marker_jacobian(const Model& model, const Data& d, std::size_t m,
+                                               double* cols) {
+  const Marker& mk = model.markers()[m];
+  const double sw = d.sqrt_weight[m];
+  const Eigen::Vector3d p = d.marker_lab[m];
+  const std::vector<int>& chain = model.chain_dofs(static_cast<std::size_t>(mk.segment));
+  for (std::size_t a = 0; a < chain.size(); ++a) {
+    const int k = chain[a];
+    Eigen::Map<Eigen::Vector3d> c(cols + 3 * a);
+    if (d.dof_is_translation[k])
+      c = sw * d.dof_axis[k];
+    else
+      c = sw * d.dof_axis[k].cross(p - d.dof_point[k]);
+  }
+  return chain;
+}
+
 /// Upper triangle of H = J^T W J and g = J^T W r at the state in d.poses, d.dof_axis, ...
 inline void normal_equations(const Model& model, Data& d) {
   d.H.setZero();
@@ -108,21 +128,11 @@ inline void normal_equations(const Model& model, Data& d) {
   double* cols = d.jac_columns.data();
   for (std::size_t m = 0; m < model.marker_count(); ++m) {
     if (!d.valid[m]) continue;
-    const Marker& mk = model.markers()[m];
-    const double sw = d.sqrt_weight[m];
-    const Eigen::Vector3d p = d.marker_lab[m];
-    const Eigen::Vector3d r = sw * (p - d.measured[m]);
-    const std::vector<int>& chain = model.chain_dofs(static_cast<std::size_t>(mk.segment));
+    const Eigen::Vector3d r = d.sqrt_weight[m] * (d.marker_lab[m] - d.measured[m]);
+    const std::vector<int>& chain = marker_jacobian(model, d, m, cols);
     const int n = static_cast<int>(chain.size());
-    for (int a = 0; a < n; ++a) {
-      const int k = chain[a];
-      Eigen::Map<Eigen::Vector3d> c(cols + 3 * a);
-      if (d.dof_is_translation[k])
-        c = sw * d.dof_axis[k];
-      else
-        c = sw * d.dof_axis[k].cross(p - d.dof_point[k]);
-      d.g[k] += c.dot(r);
-    }
+    for (int a = 0; a < n; ++a)
+      d.g[chain[a]] += Eigen::Map<const Eigen::Vector3d>(cols + 3 * a).dot(r);
     for (int b = 0; b < n; ++b) {
       const Eigen::Map<const Eigen::Vector3d> cb(cols + 3 * b);
       double* Hcol = d.H.data() + static_cast<std::ptrdiff_t>(chain[b]) * d.H.rows();

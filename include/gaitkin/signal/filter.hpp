@@ -353,4 +353,72 @@ inline std::vector<double> filter_runs(const SecondOrderSections& sos, const std
   return y;
 }
 
+/// Options of residual_analysis().
+struct ResidualAnalysisOptions {
+  int order = 2;              ///< design order of the zero-lag Butterworth (2: "4th-order")
+  double step_hz = 0.1;       ///< spacing of the candidate cut-offs, from step_hz up
+  double max_fraction = 0.4;  ///< highest candidate: this fraction of the Nyquist frequency
+  /// The straight line is fitted to R(fc) over the candidates above this fraction of the
+  /// highest one (where the residual is mostly noise).
+  double line_from = 0.5;
+};
+
+/// What residual_analysis() found.
+struct ResidualAnalysis {
+  double cutoff_hz = 0.0;  ///< the chosen cut-off
+  double noise_rms = 0.0;  ///< a: the fitted line at fc = 0 (the noise's RMS estimate)
+};
+
+/// The cut-off Winter's residual analysis chooses for `x` sampled at `rate_hz` (Winter,
+/// Biomechanics and Motor Control of Human Movement, 4th ed. 2009, section 3.4.4.3): the
+/// residual R(fc) = sqrt(mean((x - filtered_fc(x))^2)) over candidate cut-offs; a straight line
+/// fitted to R at high cut-offs, where the residual is mostly noise, meets fc = 0 at a, the
+/// noise's RMS estimate; the choice is the lowest candidate with R(fc) <= a. Samples that are
+/// NaN are left out (filter_runs()). Throws InvalidArgument for a rate <= 0, impossible options,
+/// or too few finite samples for the filter.
+inline ResidualAnalysis residual_analysis(const std::vector<double>& x, double rate_hz,
+                                          const ResidualAnalysisOptions& opt = {}) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
+    detail::throw_expected("residual analysis rate (Hz)", "> 0", rate_hz);
+  const double top = opt.max_fraction * rate_hz / 2.0;
+  if (!(opt.step_hz > 0.0) || !(opt.max_fraction > 0.0 && opt.max_fraction < 1.0) ||
+      !(opt.line_from > 0.0 && opt.line_from < 1.0) || top < 4.0 * opt.step_hz)
+    detail::throw_expected(
+        "residual analysis options",
+        "step_hz > 0, 0 < max_fraction < 1, 0 < line_from < 1, and at least "
+        "four candidates",
+        "step " + std::to_string(opt.step_hz) + " Hz up to " + std::to_string(top) + " Hz");
+  std::vector<double> fc, R;
+  for (double f = opt.step_hz; f <= top + 1e-9; f += opt.step_hz) {
+    const std::vector<double> y = filter_runs(
+        butterworth_sos(opt.order, f, rate_hz, FilterType::LowPass), x, ShortRunPolicy::Drop);
+    double sq = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (std::isfinite(y[i])) sq += (x[i] - y[i]) * (x[i] - y[i]), ++count;
+    if (count == 0)
+      detail::throw_expected("residual analysis signal",
+                             "a run of finite samples longer than "
+                             "the filter's padding",
+                             "none");
+    fc.push_back(f);
+    R.push_back(std::sqrt(sq / static_cast<double>(count)));
+  }
+  // Least-squares line R = a + b fc over the noise region.
+  double n = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < fc.size(); ++i)
+    if (fc[i] >= opt.line_from * top) {
+      n += 1.0, sx += fc[i], sy += R[i], sxx += fc[i] * fc[i], sxy += fc[i] * R[i];
+    }
+  const double b = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  const double a = (sy - b * sx) / n;
+  ResidualAnalysis out{fc.back(), a};
+  for (std::size_t i = 0; i < fc.size(); ++i)
+    if (R[i] <= a) {
+      out.cutoff_hz = fc[i];
+      break;
+    }
+  return out;
+}
+
 }  // namespace gaitkin
