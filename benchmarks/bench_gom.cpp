@@ -21,6 +21,7 @@
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
 #include "gaitkin/gom/residuals.hpp"
+#include "gaitkin/gom/smooth.hpp"
 #include "gaitkin/gom/solve.hpp"
 #include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/csv.hpp"
@@ -349,3 +350,29 @@ void BM_ratio_noisy(benchmark::State& state) {
 BENCHMARK(BM_ratio_noisy)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 }  // namespace
+
+// ---- the smoother (gom/smooth.hpp) ---------------------------------------------------
+// Frames per second of smooth_frames() on `noisy` (18 coordinates, 16 markers), the whole
+// estimator: the per-frame solve it starts from, the automatic weights, and the Gauss-Newton
+// iterations on the banded system (it/frame: Gauss-Newton iterations); /10000: 10k frames
+// (windows of 4000); BM_smooth_fixed_weight with one given weight (no estimate of the
+// weights). Compare with BM_analytic_noisy/1000, the per-frame solve alone, in the same run.
+namespace {
+void run_smooth(benchmark::State& state, bool fixed_weight) {
+  const std::size_t frames = static_cast<std::size_t>(state.range(0));
+  const Case c = load("noisy", model_of("noisy", false), frames);
+  gom::SmoothOptions opt;
+  if (fixed_weight) opt.weight = 100.0;
+  long iterations = 0;
+  for (auto _ : state) {
+    const gom::SmoothResult r = gom::smooth_frames(c.model, c.markers, 100.0, opt);
+    iterations += r.trial.frames.empty() ? 0 : r.trial.frames[0].iterations;
+    benchmark::DoNotOptimize(r.trial.q.data());
+  }
+  set_counters(state, c.frames, iterations * static_cast<long>(c.frames));
+}
+void BM_smooth_noisy(benchmark::State& s) { run_smooth(s, false); }
+void BM_smooth_fixed_weight_noisy(benchmark::State& s) { run_smooth(s, true); }
+}  // namespace
+BENCHMARK(BM_smooth_noisy)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_smooth_fixed_weight_noisy)->Arg(1000)->Unit(benchmark::kMillisecond);

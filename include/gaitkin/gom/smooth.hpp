@@ -66,8 +66,8 @@ struct SmoothOptions {
   /// part (results in the overlap come from the neighbouring window).
   std::size_t window_frames = 4000;
   std::size_t overlap_frames = 300;
-  int max_iterations = 30;            ///< Gauss-Newton iterations per window
-  double function_tolerance = 1e-10;  ///< stop when |change of C| <= tol * C
+  int max_iterations = 30;           ///< Gauss-Newton iterations per window
+  double function_tolerance = 1e-6;  ///< stop when |change of C| <= tol * C (Ceres's default)
   /// Cut-off (Hz) of the zero-lag Butterworth (order 2) applied to the per-frame coordinates
   /// to estimate each coordinate's second-difference variance s_k^2 for the automatic weights.
   double signal_cutoff_hz = 5.0;
@@ -97,31 +97,25 @@ struct SmoothResult {
 
 namespace detail {
 
-/// The block-pentadiagonal normal equations of a window and their Cholesky factor.
+/// The normal equations of a window and their Cholesky factor. Frame-major order (frame f's
+/// coordinates are unknowns f n .. f n + n - 1): the matrix is banded with half-bandwidth 2 n
+/// (a second difference couples coordinate k of frames f and f + 2, nothing reaches further),
+/// and so is its Cholesky factor: LAPACK's band storage, column j holding rows j .. j + 2 n.
 struct BandedSystem {
   int n = 0;
   std::size_t frames = 0;
-  std::vector<Eigen::MatrixXd> H;           ///< per frame: J^T W J (full, symmetric)
-  std::vector<Eigen::VectorXd> g;           ///< per frame: gradient of C
-  std::vector<Eigen::MatrixXd> L0, L1, L2;  ///< L_ii, L_i,i-1, L_i,i-2
-  std::vector<Eigen::VectorXd> x;           ///< solution / right-hand side
-  std::vector<double> cost;                 ///< per frame: data cost
-  Eigen::MatrixXd M;
+  std::vector<Eigen::MatrixXd> H;  ///< per frame: J^T W J (upper triangle)
+  std::vector<Eigen::VectorXd> g;  ///< per frame: gradient of C
+  std::vector<double> band;        ///< (2 n + 1) x (n frames), column-major
+  std::vector<double> x;           ///< the step (n frames)
 
   void resize(std::size_t f, int dofs) {
     n = dofs;
     frames = f;
-    auto grow = [&](std::vector<Eigen::MatrixXd>& v) {
-      if (v.size() < f) v.resize(f, Eigen::MatrixXd::Zero(n, n));
-    };
-    grow(H);
-    grow(L0);
-    grow(L1);
-    grow(L2);
+    if (H.size() < f) H.resize(f, Eigen::MatrixXd::Zero(n, n));
     if (g.size() < f) g.resize(f, Eigen::VectorXd::Zero(n));
-    if (x.size() < f) x.resize(f, Eigen::VectorXd::Zero(n));
-    cost.resize(f);
-    M.resize(n, n);
+    band.resize((2 * static_cast<std::size_t>(n) + 1) * f * static_cast<std::size_t>(n));
+    x.resize(f * static_cast<std::size_t>(n));
   }
 };
 
@@ -159,75 +153,89 @@ inline double second_difference_penalty(const double* q, std::size_t frames, int
   return p;
 }
 
+/// What frame_terms() computes besides the cost.
+enum class Terms { Cost, System };
+
 /// The data cost of frame `f` at q (its markers loaded into `d` by set_measured_markers()),
-/// and, when `sys` is given, its J^T W J and gradient stored at row `i`.
-inline double frame_terms(const Model& model, Data& d, const double* q, BandedSystem* sys,
-                          std::size_t i) {
+/// and, with Terms::System, its gradient and J^T W J stored at row `i` of `sys`.
+inline double frame_terms(const Model& model, Data& d, const double* q, BandedSystem& sys,
+                          std::size_t i, Terms terms) {
   const double c = evaluate(model, d, q, d.poses.data(), d.dof_axis.data(), d.dof_point.data(),
                             d.marker_lab.data());
-  if (sys) {
+  if (terms == Terms::System) {
     normal_equations(model, d);
-    Eigen::MatrixXd& H = sys->H[i];
-    H = d.H.selfadjointView<Eigen::Upper>();
-    sys->g[i] = d.g;
+    sys.H[i] = d.H;
+    sys.g[i] = d.g;
   }
   return c;
 }
 
-/// Solves (blockdiag(H) + mu diag + P) x = -g with P = sum_k lambda_k D^T D, by block-banded
-/// Cholesky; the step goes to sys.x. Returns false when the matrix is not positive definite.
-inline bool solve_banded(BandedSystem& s, const std::vector<double>& lambda,
-                         const std::vector<double>& c0, const std::vector<double>& c1,
-                         const std::vector<double>& c2, double mu) {
-  const int n = s.n;
-  const std::size_t F = s.frames;
-  for (std::size_t i = 0; i < F; ++i) {
-    Eigen::MatrixXd& M = s.M;
-    M = s.H[i];
-    for (int k = 0; k < n; ++k) {
-      M(k, k) += lambda[k] * c0[i];
-      M(k, k) += mu * std::clamp(M(k, k), 1e-6, 1e32);
+/// Factorises blockdiag(H) + mu diag + P, P = sum_k lambda_k D^T D, by the band Cholesky
+/// factorisation (right-looking: each update a contiguous column axpy) into sys.band. Returns
+/// false when the matrix is not numerically positive definite.
+inline bool factor_banded(BandedSystem& s, const std::vector<double>& lambda,
+                          const std::vector<double>& c0, const std::vector<double>& c1,
+                          const std::vector<double>& c2, double mu) {
+  const std::size_t n = static_cast<std::size_t>(s.n), F = s.frames, N = n * F;
+  const std::size_t p = 2 * n, ld = p + 1;
+  double* B = s.band.data();
+  for (std::size_t f = 0; f < F; ++f)
+    for (std::size_t c = 0; c < n; ++c) {
+      double* col = B + (f * n + c) * ld;  // column f n + c, row f n + r at offset r - c
+      std::fill(col, col + ld, 0.0);
+      for (std::size_t r = c; r < n; ++r) col[r - c] = s.H[f](c, r);  // upper triangle of H
+      double diag = col[0] + lambda[c] * c0[f];
+      diag += mu * std::clamp(diag, 1e-6, 1e32);
+      col[0] = diag;
+      if (f + 1 < F) col[n] = lambda[c] * c1[f];
+      if (f + 2 < F) col[2 * n] = lambda[c] * c2[f];
     }
-    if (i >= 1) M.noalias() -= s.L1[i] * s.L1[i].transpose();
-    if (i >= 2) M.noalias() -= s.L2[i] * s.L2[i].transpose();
-    Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(M);
-    if (llt.info() != Eigen::Success) return false;
-    s.L0[i] = M.triangularView<Eigen::Lower>();
-    const auto Lt = s.L0[i].triangularView<Eigen::Lower>().transpose();
-    if (i + 1 < F) {  // L_{i+1,i} = (A_{i+1,i} - L_{i+1,i-1} L_{i,i-1}^T) L_ii^-T
-      Eigen::MatrixXd& B = s.L1[i + 1];
-      if (i >= 1)
-        B.noalias() = -s.L2[i + 1] * s.L1[i].transpose();
-      else
-        B.setZero();
-      for (int k = 0; k < n; ++k) B(k, k) += lambda[k] * c1[i];
-      Lt.solveInPlace<Eigen::OnTheRight>(B);
+  for (std::size_t k = 0; k < N; ++k) {
+    double* ck = B + k * ld;
+    if (!(ck[0] > 0.0) || !std::isfinite(ck[0])) return false;
+    const double dk = std::sqrt(ck[0]);
+    ck[0] = dk;
+    const double inv = 1.0 / dk;
+    const std::size_t m = std::min(p, N - 1 - k);
+    for (std::size_t i = 1; i <= m; ++i) ck[i] *= inv;
+    for (std::size_t j = 1; j <= m; ++j) {
+      const double ljk = ck[j];
+      if (ljk == 0.0) continue;
+      // Column k + j holds rows k + j .. : row k + i at offset i - j.
+      subtract_scaled(B + (k + j) * ld, ck + j, ljk, m - j + 1);
     }
-    if (i + 2 < F) {  // L_{i+2,i} = A_{i+2,i} L_ii^-T
-      Eigen::MatrixXd& B = s.L2[i + 2];
-      B.setZero();
-      for (int k = 0; k < n; ++k) B(k, k) = lambda[k] * c2[i];
-      Lt.solveInPlace<Eigen::OnTheRight>(B);
-    }
-  }
-  for (std::size_t i = 0; i < F; ++i) {  // L y = -g
-    Eigen::VectorXd& y = s.x[i];
-    y = -s.g[i];
-    if (i >= 1) y.noalias() -= s.L1[i] * s.x[i - 1];
-    if (i >= 2) y.noalias() -= s.L2[i] * s.x[i - 2];
-    s.L0[i].triangularView<Eigen::Lower>().solveInPlace(y);
-  }
-  for (std::size_t i = F; i-- > 0;) {  // L^T x = y
-    Eigen::VectorXd& x = s.x[i];
-    if (i + 1 < F) x.noalias() -= s.L1[i + 1].transpose() * s.x[i + 1];
-    if (i + 2 < F) x.noalias() -= s.L2[i + 2].transpose() * s.x[i + 2];
-    s.L0[i].triangularView<Eigen::Lower>().transpose().solveInPlace(x);
   }
   return true;
 }
 
+/// The step x = -(L L^T)^-1 g with the factor of factor_banded(), into sys.x.
+inline void solve_factored(BandedSystem& s) {
+  const std::size_t n = static_cast<std::size_t>(s.n), F = s.frames, N = n * F;
+  const std::size_t p = 2 * n, ld = p + 1;
+  const double* B = s.band.data();
+  double* x = s.x.data();
+  for (std::size_t f = 0; f < F; ++f)
+    for (std::size_t c = 0; c < n; ++c) x[f * n + c] = -s.g[f][c];
+  for (std::size_t k = 0; k < N; ++k) {  // L y = -g
+    const double* ck = B + k * ld;
+    const double yk = x[k] / ck[0];
+    x[k] = yk;
+    const std::size_t m = std::min(p, N - 1 - k);
+    for (std::size_t i = 1; i <= m; ++i) x[k + i] -= ck[i] * yk;
+  }
+  for (std::size_t k = N; k-- > 0;) {  // L^T x = y
+    const double* ck = B + k * ld;
+    const std::size_t m = std::min(p, N - 1 - k);
+    double sum = x[k];
+    for (std::size_t i = 1; i <= m; ++i) sum -= ck[i] * x[k + i];
+    x[k] = sum / ck[0];
+  }
+}
+
 /// Gauss-Newton over frames [f0, f1) of `markers` (model order, 3 per marker), starting from
-/// and overwriting q (frames x n, row-major, rows f0..f1). Returns the iterations.
+/// and overwriting q (frames x n, row-major, rows f0..f1). A step that does not lower C is
+/// damped (Levenberg-Marquardt). Returns the iterations. (Keeping the first factorisation for
+/// later steps, the chord method, took twice the iterations and was slower: measured.)
 inline int smooth_window(const Model& model, const double* markers, std::size_t f0, std::size_t f1,
                          const std::vector<double>& lambda, double* q_all, const SmoothOptions& opt,
                          Data& d, BandedSystem& sys, bool* converged) {
@@ -239,32 +247,39 @@ inline int smooth_window(const Model& model, const double* markers, std::size_t 
   std::vector<double> c0, c1, c2;
   second_difference_gram(F, c0, c1, c2);
   std::vector<double> trial(F * static_cast<std::size_t>(n));
-  auto total_cost = [&](const double* qq, bool with_system) {
+  auto total_cost = [&](const double* qq, Terms terms) {
     double c = 0.0;
     for (std::size_t i = 0; i < F; ++i) {
       set_measured_markers(model, d, markers + (f0 + i) * stride);
-      c += frame_terms(model, d, qq + i * n, with_system ? &sys : nullptr, i);
+      c += frame_terms(model, d, qq + i * n, sys, i, terms);
     }
-    return c + second_difference_penalty(qq, F, n, lambda, with_system ? &sys.g : nullptr);
+    return c + second_difference_penalty(qq, F, n, lambda, terms == Terms::Cost ? nullptr : &sys.g);
   };
-  double cost = total_cost(q, true);
+  double cost = total_cost(q, Terms::System);
   double mu = 0.0;
+  bool factored = false;
   int it = 0;
   *converged = false;
   while (it < opt.max_iterations && std::isfinite(cost)) {
     ++it;
-    if (!solve_banded(sys, lambda, c0, c1, c2, mu)) {
-      mu = mu == 0.0 ? 1e-8 : mu * 10.0;
-      if (mu > 1e10) break;
-      continue;
+    if (!factored) {
+      if (!factor_banded(sys, lambda, c0, c1, c2, mu)) {
+        mu = mu == 0.0 ? 1e-8 : mu * 10.0;
+        if (mu > 1e10) break;
+        continue;
+      }
+      factored = true;
     }
+    solve_factored(sys);
     for (std::size_t i = 0; i < F; ++i)
-      for (int k = 0; k < n; ++k) trial[i * n + k] = q[i * n + k] + sys.x[i][k];
-    const double trial_cost = total_cost(trial.data(), false);
+      for (int k = 0; k < n; ++k) trial[i * n + k] = q[i * n + k] + sys.x[i * n + k];
+    // The system at the candidate straight away: Gauss-Newton steps are almost always taken.
+    const double trial_cost = total_cost(trial.data(), Terms::System);
     if (std::isfinite(trial_cost) && trial_cost <= cost) {
       std::copy(trial.begin(), trial.end(), q);
       const double change = cost - trial_cost;
-      cost = total_cost(q, true);
+      cost = trial_cost;
+      factored = false;
       mu = mu * 0.1 < 1e-12 ? 0.0 : mu * 0.1;
       if (change <= opt.function_tolerance * cost) {
         *converged = true;
@@ -276,7 +291,8 @@ inline int smooth_window(const Model& model, const double* markers, std::size_t 
         *converged = true;
         break;
       }
-      cost = total_cost(q, true);
+      cost = total_cost(q, Terms::System);  // the system back at q
+      factored = false;
     }
   }
   return it;
@@ -353,23 +369,36 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   std::vector<double> leverage(F * M, std::numeric_limits<double>::quiet_NaN());
   Data d(model);
   Eigen::MatrixXd H(n, n), Hinv(n, n);
-  // Loads frame f's solution into d and Hinv = (J^T W J)^-1; false when singular.
-  auto load = [&](std::size_t f) {
+  // Loads frame f's solution into d and, when `invert`, Hinv = (J^T W J)^-1; false when not
+  // inverted.
+  auto load = [&](std::size_t f, bool invert) {
     set_measured_markers(model, d, markers_lab.data() + f * stride);
     detail::evaluate(model, d, pf.coordinates(f), d.poses.data(), d.dof_axis.data(),
                      d.dof_point.data(), d.marker_lab.data());
     detail::normal_equations(model, d);
-    H = d.H.selfadjointView<Eigen::Upper>();
-    Eigen::LLT<Eigen::MatrixXd> llt(H);
-    if (llt.info() != Eigen::Success) return false;
-    Hinv = llt.solve(Eigen::MatrixXd::Identity(n, n));
+    if (!invert) return false;
+    for (int j = 0; j < n; ++j)  // lower triangle of H from d.H's upper
+      for (int i = j; i < n; ++i) H(i, j) = d.H(j, i);
+    if (!detail::cholesky_factor_lower(H)) return false;
+    Hinv.setZero();
+    for (int k = 0; k < n; ++k) {
+      Hinv(k, k) = 1.0;
+      detail::cholesky_solve_factored(H, Hinv.data() + static_cast<std::ptrdiff_t>(k) * n);
+    }
     return true;
   };
+  // reach[m * n + k]: mean over frames of |(J_m (J^T W J)^-1)_{., k}|^2, how much of marker
+  // m's noise reaches coordinate k.
+  std::vector<double> reach(M * un, 0.0);
+  double frames_inverted = 0.0;
+  const bool automatic = opt.weights.empty() && std::isnan(opt.weight);
   {
     std::vector<std::vector<double>> diag(un);
+    std::vector<double> JH(3 * un);
     for (std::size_t f = 0; f < F; ++f) {
       if (!solved(f)) continue;
-      const bool inverted = load(f);
+      const bool inverted = load(f, automatic);
+      frames_inverted += inverted ? 1.0 : 0.0;
       for (std::size_t k = 0; k < un; ++k) diag[k].push_back(d.H(k, k));
       for (std::size_t m = 0; m < M; ++m) {
         if (!d.valid[m]) continue;
@@ -377,17 +406,30 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
           residual[f * stride + 3 * m + a] =
               d.sqrt_weight[m] * (d.marker_lab[m][a] - d.measured[m][a]);
         if (!inverted) continue;
-        // The marker's leverage: trace of its 3 x 3 block of J (J^T W J)^-1 J^T.
         const std::vector<int>& chain = detail::marker_jacobian(model, d, m, d.jac_columns.data());
+        // JH = J_m Hinv (3 x n, column-major), its leverage, and its columns' squared norms.
+        const double* J = d.jac_columns.data();
+        std::fill(JH.begin(), JH.end(), 0.0);
+        for (std::size_t i = 0; i < chain.size(); ++i) {
+          const double* Ji = J + 3 * i;
+          for (std::size_t k = 0; k < un; ++k) {
+            const double h = Hinv(chain[i], static_cast<Eigen::Index>(k));  // symmetric
+            JH[3 * k] += Ji[0] * h, JH[3 * k + 1] += Ji[1] * h, JH[3 * k + 2] += Ji[2] * h;
+          }
+        }
+        // The marker's leverage: trace of its 3 x 3 block of J (J^T W J)^-1 J^T.
         double lev = 0.0;
-        for (std::size_t i = 0; i < chain.size(); ++i)
-          for (std::size_t j = 0; j < chain.size(); ++j)
-            lev += Hinv(chain[i], chain[j]) *
-                   Eigen::Map<const Eigen::Vector3d>(d.jac_columns.data() + 3 * i)
-                       .dot(Eigen::Map<const Eigen::Vector3d>(d.jac_columns.data() + 3 * j));
+        for (std::size_t i = 0; i < chain.size(); ++i) {
+          const double* c = JH.data() + 3 * chain[i];
+          lev += c[0] * J[3 * i] + c[1] * J[3 * i + 1] + c[2] * J[3 * i + 2];
+        }
         leverage[f * M + m] = lev;
+        for (std::size_t k = 0; k < un; ++k)
+          reach[m * un + k] +=
+              JH[3 * k] * JH[3 * k] + JH[3 * k + 1] * JH[3 * k + 1] + JH[3 * k + 2] * JH[3 * k + 2];
       }
     }
+    for (double& v : reach) v = frames_inverted > 0.0 ? v / frames_inverted : 0.0;
     for (std::size_t k = 0; k < un; ++k)
       if (!diag[k].empty()) {
         auto mid = diag[k].begin() + static_cast<long>(diag[k].size() / 2);
@@ -454,29 +496,8 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
       noise_of_marker[m] = dims > 0.0 ? sq / dims : 0.0;
     }
     std::vector<double> noise(un, 0.0);
-    {
-      Eigen::MatrixXd S(n, n);
-      double frames_used = 0.0;
-      for (std::size_t f = 0; f < F; ++f) {
-        if (!solved(f) || !load(f)) continue;
-        S.setZero();
-        for (std::size_t m = 0; m < M; ++m) {
-          if (!d.valid[m]) continue;
-          const std::vector<int>& chain =
-              detail::marker_jacobian(model, d, m, d.jac_columns.data());
-          for (std::size_t i = 0; i < chain.size(); ++i)
-            for (std::size_t j = 0; j < chain.size(); ++j)
-              S(chain[i], chain[j]) +=
-                  noise_of_marker[m] *
-                  Eigen::Map<const Eigen::Vector3d>(d.jac_columns.data() + 3 * i)
-                      .dot(Eigen::Map<const Eigen::Vector3d>(d.jac_columns.data() + 3 * j));
-        }
-        const Eigen::MatrixXd C = Hinv * S * Hinv;
-        for (std::size_t k = 0; k < un; ++k) noise[k] += C(k, k);
-        frames_used += 1.0;
-      }
-      for (double& v : noise) v = frames_used > 0.0 ? v / frames_used : 0.0;
-    }
+    for (std::size_t m = 0; m < M; ++m)
+      for (std::size_t k = 0; k < un; ++k) noise[k] += noise_of_marker[m] * reach[m * un + k];
     const double sigma2 = out.noise_mm * out.noise_mm;
     for (std::size_t k = 0; k < un; ++k) {
       for (std::size_t f = 0; f < F; ++f) x[f] = pf.q[f * un + k];
@@ -575,7 +596,8 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
     if (out.piece[f] < 0) continue;  // the per-frame result (unsolved) stays
     const double* m = markers_lab.data() + f * stride;
     s.markers_used = set_measured_markers(model, d, m);
-    s.cost = detail::frame_terms(model, d, r.q.data() + f * un, nullptr, 0);
+    s.cost = detail::evaluate(model, d, r.q.data() + f * un, d.poses.data(), d.dof_axis.data(),
+                              d.dof_point.data(), d.marker_lab.data());
     double sq = 0.0;
     for (std::size_t k = 0; k < model.marker_count(); ++k) {
       const Eigen::Map<const Eigen::Vector3d> measured(m + 3 * k);

@@ -144,12 +144,17 @@ inline void normal_equations(const Model& model, Data& d) {
   }
 }
 
-/// Solves A x = b in place (x overwrites b) by Cholesky A = L L^T of the lower triangle of A,
-/// which it overwrites with L. Right-looking (outer-product) form: every update is a column
-/// axpy, contiguous and without a serial dependency chain, which matters at n = 18 (the
-/// dot-product form was latency-bound). Returns false when A is not numerically positive
-/// definite.
-inline bool cholesky_solve_lower(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+/// y[i] -= a x[i] for i < n, the arrays not overlapping (so that the compiler vectorises it).
+inline void subtract_scaled(double* __restrict__ y, const double* __restrict__ x, double a,
+                            std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) y[i] -= a * x[i];
+}
+
+/// Cholesky A = L L^T of the lower triangle of A, which it overwrites with L. Right-looking
+/// (outer-product) form: every update is a column axpy, contiguous and without a serial
+/// dependency chain, which matters at n = 18 (the dot-product form was latency-bound). Returns
+/// false when A is not numerically positive definite.
+inline bool cholesky_factor_lower(Eigen::MatrixXd& A) {
   const int n = static_cast<int>(A.rows());
   double* a = A.data();
   for (int k = 0; k < n; ++k) {
@@ -163,9 +168,16 @@ inline bool cholesky_solve_lower(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
       const double ljk = ck[j];
       if (ljk == 0.0) continue;
       double* cj = a + static_cast<std::ptrdiff_t>(j) * n;
-      for (int i = j; i < n; ++i) cj[i] -= ck[i] * ljk;
+      subtract_scaled(cj + j, ck + j, ljk, static_cast<std::size_t>(n - j));
     }
   }
+  return true;
+}
+
+/// Solves L L^T x = b in place (x overwrites b) with the factor of cholesky_factor_lower().
+inline void cholesky_solve_factored(const Eigen::MatrixXd& L, double* b) {
+  const int n = static_cast<int>(L.rows());
+  const double* a = L.data();
   for (int k = 0; k < n; ++k) {  // L y = b
     const double* ck = a + static_cast<std::ptrdiff_t>(k) * n;
     const double yk = b[k] / ck[k];
@@ -178,6 +190,13 @@ inline bool cholesky_solve_lower(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
     for (int i = k + 1; i < n; ++i) s -= ck[i] * b[i];
     b[k] = s / ck[k];
   }
+}
+
+/// Solves A x = b in place (x overwrites b) by Cholesky A = L L^T of the lower triangle of A,
+/// which it overwrites with L. Returns false when A is not numerically positive definite.
+inline bool cholesky_solve_lower(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+  if (!cholesky_factor_lower(A)) return false;
+  cholesky_solve_factored(A, b.data());
   return true;
 }
 
