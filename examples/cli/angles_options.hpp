@@ -36,6 +36,7 @@ struct AnglesOptions {
   std::string plate_feet;            ///< --plate-feet, empty: every plate Auto
   std::string grf_window = "nexus";  ///< --grf-window nexus|contact
   int threads = 1;
+  std::string smooth;               ///< --smooth auto|WEIGHT, empty: per-frame gom
   double cutoff_hz = 0;             ///< --cutoff, 0: no low-pass filter of the markers
   int order = 2;                    ///< --order (design order of the Butterworth filter)
   long fill_gaps = 0;               ///< --fill-gaps, 0: no gap filling

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -62,7 +63,7 @@ int run_kinect_skeleton_angles(const AnglesOptions& a) {
     throw UsageError("--kinect-skeleton takes no TRIAL, --subject or --static");
   refuse_given(a,
                {"--method", "--model", "--threads", "--poses", "--knee", "--ankle", "--prefix",
-                "--no-heel", "--summary", "--cutoff", "--order", "--fill-gaps", "--up"},
+                "--no-heel", "--summary", "--cutoff", "--order", "--fill-gaps", "--up", "--smooth"},
                "does not go with --kinect-skeleton");
   const std::string& out_path = a.out;
   if (io::format_from_path(out_path) != io::TrialFormat::Csv)
@@ -167,6 +168,16 @@ void warn_upper_body(const PigTrialResult& r, std::size_t frames) {
 // The option rules of --method gom|segment that need no model: checked before any reading.
 void check_gom_options(const AnglesOptions& a) {
   refuse_given(a, {"--static-trial", "--summary"}, "goes with --method pig");
+  if (a.has("--smooth")) {
+    if (a.method != "gom")
+      throw UsageError("--smooth goes with --method gom (the smoother solves the joints' chain)");
+    if (a.smooth != "auto") {
+      char* end = nullptr;
+      const double w = std::strtod(a.smooth.c_str(), &end);
+      if (a.smooth.empty() || *end != '\0' || !std::isfinite(w) || w < 0)
+        throw UsageError("--smooth: expected auto or a weight >= 0, got '" + a.smooth + "'");
+    }
+  }
   refuse_given(a, {"--walking"}, "goes with --kinect-skeleton");
   const bool user_model = !a.model.empty();
   if (user_model) {
@@ -223,7 +234,8 @@ int run_angles(AnglesOptions a) {
 #endif
     check_gom_options(a);
   } else {
-    refuse_given(a, {"--model", "--threads", "--poses", "--knee", "--ankle", "--no-heel"},
+    refuse_given(a,
+                 {"--model", "--threads", "--poses", "--knee", "--ankle", "--no-heel", "--smooth"},
                  "goes with --method gom or segment");
     if (!a.kinetics) refuse_given(a, {"--plate-feet", "--grf-window"}, "goes with --kinetics");
     refuse_given(a, {"--walking"}, "goes with --kinect-skeleton");
@@ -399,6 +411,14 @@ Command add_angles(CLI::App& app) {
                   "and write its joint coordinates instead of Plug-in-Gait's columns")
       ->type_name("MODEL.json")
       ->check(existing_file())
+      ->group(model);
+  sub->add_option("--smooth", o->smooth,
+                  "gom: estimate all frames together, each coordinate's second differences\n"
+                  "penalised; weights from the data (auto, the default) or one WEIGHT for all;\n"
+                  "bridges gaps of up to 0.5 s (docs/gom.md)")
+      ->type_name("auto|WEIGHT")
+      ->expected(0, 1)
+      ->default_str("auto")
       ->group(model);
   add_threads(sub, o->threads)->group(model);
   sub->add_option("--poses", o->poses,

@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
+#include "gaitkin/gom/smooth.hpp"
 #include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/model_json.hpp"
 #include "gaitkin/io/trial_io.hpp"
@@ -82,6 +83,24 @@ PigGomSetup pig_gom_setup(const AnglesOptions& a, const Trial& trial, gom::Metho
   return s;
 }
 
+// What --smooth did, on stderr: the noise model and each coordinate's weight, the pieces and
+// the frames bridged without a per-frame solution.
+void report_smoothing(const gom::Model& model, const gom::SmoothResult& s, bool automatic) {
+  std::size_t bridged = 0, outside = 0;
+  for (std::size_t f = 0; f < s.piece.size(); ++f) {
+    bridged += s.bridged[f];
+    outside += s.piece[f] < 0;
+  }
+  std::fprintf(stderr, "smooth: %s weights", automatic ? "automatic" : "given");
+  if (automatic) std::fprintf(stderr, " (marker noise %.2f mm)", s.noise_mm);
+  std::fprintf(stderr, ":");
+  for (int k = 0; k < model.dof_count(); ++k)
+    std::fprintf(stderr, " %s %.3g", model.coordinate_names()[k].c_str(), s.weights[k]);
+  std::fprintf(stderr, "\nsmooth: %zu piece%s, %zu frame%s bridged, %zu frame%s in no piece (NaN)\n",
+               s.piece_count, s.piece_count == 1 ? "" : "s", bridged, bridged == 1 ? "" : "s",
+               outside, outside == 1 ? "" : "s");
+}
+
 int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   const std::string& trial_path = a.trial;
   const std::string& out_path = a.out;
@@ -115,7 +134,18 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const gom::TrialResult r = gom::solve_trial(model, trial, opt, initial_q);
+  gom::TrialResult r;
+  if (a.smooth.empty()) {
+    r = gom::solve_trial(model, trial, opt, initial_q);
+  } else {
+    gom::SmoothOptions so;
+    so.frame = opt;
+    so.frame.progress = nullptr;  // the bar would end at the per-frame solve
+    if (a.smooth != "auto") so.weight = std::stod(a.smooth);  // checked by the executable
+    gom::SmoothResult s = gom::smooth_trial(model, trial, so, initial_q);
+    report_smoothing(model, s, a.smooth == "auto");
+    r = std::move(s.trial);
+  }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (user_model) {

@@ -74,4 +74,27 @@ check "--knee without --method gom is refused" '[ $rc -eq 2 ]'
 check "--static with --model is refused" '[ $rc -eq 2 ]'
 "$gk" angles "$s/markers.csv" --method segment --model "$s/model.json" --out seg_q.csv 2>err.txt; rc=$?
 check "--method segment runs on a user model" '[ $rc -eq 0 ] && [ "$(head -1 seg_q.csv)" = "$(head -1 q.csv)" ]'
+# --smooth: the whole trial at once (gom/smooth.hpp), on the shared noisy trial.
+n="$data/synthetic/noisy"
+"$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --out pf.csv 2>/dev/null
+"$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth --out sm.csv 2>err.txt; rc=$?
+check "--smooth (automatic weights) runs and writes the model's coordinates" '[ $rc -eq 0 ] && [ $(wc -l < sm.csv) -eq 1001 ] && [ "$(head -1 sm.csv)" = "$(head -1 pf.csv)" ]'
+check "--smooth reports the noise model, the weights and the pieces" 'grep -Eq "^smooth: automatic weights \(marker noise [0-9.]+ mm\): pelvis_tx " err.txt && grep -q "^smooth: 1 piece, 0 frames bridged" err.txt'
+# Pooled over the 15 angles, the smoothed RMSE against the truth is below the per-frame one.
+pooled() { "$gk" agree "$n/truth.csv" "$1" --format csv 2>/dev/null | awk -F, 'NR==1 { for (i = 1; i <= NF; i++) { if ($i == "rmse") c = i; if ($i == "variable" || $i == "column") k = i } next }
+  $k !~ /pelvis_t[xyz]|average/ { s += $c * $c; n++ } END { if (n != 15) exit 1; printf "%.4f\n", sqrt(s / n) }'; }
+check "--smooth lowers the joint-angle RMSE against the truth" '[ -n "$(pooled sm.csv)" ] && awk -v a="$(pooled sm.csv)" -v b="$(pooled pf.csv)" "BEGIN { exit !(a < 0.8 * b) }"'
+"$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth 100 --out sm100.csv 2>err.txt; rc=$?
+check "--smooth WEIGHT uses the weight given" '[ $rc -eq 0 ] && grep -q "^smooth: given weights: pelvis_tx 100 " err.txt'
+"$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth -1 --out bad.csv 2>err.txt; rc=$?
+check "--smooth -1 is a usage error" '[ $rc -eq 2 ] && grep -q "auto or a weight" err.txt && [ ! -e bad.csv ]'
+"$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth often --out bad.csv 2>err.txt; rc=$?
+check "--smooth often is a usage error" '[ $rc -eq 2 ] && [ ! -e bad.csv ]'
+"$gk" angles "$n/markers.csv" --method segment --model "$n/model.json" --smooth --out bad.csv 2>err.txt; rc=$?
+check "--smooth with --method segment is refused" '[ $rc -eq 2 ] && grep -q "goes with --method gom" err.txt'
+"$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --smooth --out bad.csv 2>err.txt; rc=$?
+check "--smooth with Plug-in-Gait is refused" '[ $rc -eq 2 ] && [ ! -e bad.csv ]'
+"$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static "$v/Static_trial.c3d" \
+  --method gom --smooth --out gom_sm.csv 2>err.txt; rc=$?
+check "--method gom --smooth runs on the Vicon trial with Plug-in-Gait's columns" '[ $rc -eq 0 ] && [ $(wc -l < gom_sm.csv) -eq 324 ] && [ "$(head -1 gom_sm.csv)" = "$(head -1 gom.csv)" ]'
 exit $fail
