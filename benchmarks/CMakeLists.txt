@@ -25,3 +25,14 @@ endif()
 add_executable(kinect_tracking_sweep kinect_tracking_sweep.cpp)
 target_link_libraries(kinect_tracking_sweep PRIVATE gaitkin::core)
 gaitkin_project_options(kinect_tracking_sweep)
+
+# Accuracy, not speed: the smoother's tables in docs/gom.md ("Smoothing"), against the
+# synthetic truth (about 20 s).
+if(GAITKIN_HAVE_CERES)
+  add_executable(gom_smooth_accuracy gom_smooth_accuracy.cpp)
+  target_link_libraries(gom_smooth_accuracy PRIVATE gaitkin::gom gaitkin::io)
+  target_include_directories(gom_smooth_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_definitions(gom_smooth_accuracy
+                             PRIVATE GAITKIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  gaitkin_project_options(gom_smooth_accuracy)
+endif()

@@ -223,6 +223,31 @@ TEST_CASE("windows: a long piece solved in overlapping windows equals one solve"
                     two.trial.q.size() * sizeof(double)) == 0);
 }
 
+TEST_CASE("angles 2 pi apart in the per-frame solution are made continuous before smoothing",
+          "[gom][smooth]") {
+  // Chunks of the per-frame solve are cold-started on their own (here from initial_q rows
+  // shifted by 2 pi from frame 100 on, as Plug-in-Gait starts can be): the same poses, angles
+  // 2 pi apart. Seen on the Vicon trial before the fix: 30 iterations and angles 13-56 deg off.
+  const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
+  const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), 300);
+  const std::size_t n = static_cast<std::size_t>(model.dof_count());
+  gom::SmoothOptions opt;
+  opt.weight = 100.0;
+  const gom::SmoothResult plain = gom::smooth_trial(model, trial, opt);
+  std::vector<double> start = plain.per_frame.q;
+  for (std::size_t f = 100; f < trial.frame_count(); ++f) {
+    start[f * n + 5] += 2 * M_PI;   // pelvis_rot
+    start[f * n + 8] -= 2 * M_PI;   // Lhip_rot
+    start[f * n + 17] += 4 * M_PI;  // Rankle_inv
+  }
+  const gom::SmoothResult shifted = gom::smooth_trial(model, trial, opt, start);
+  CHECK(shifted.per_frame.q[150 * n + 5] - plain.per_frame.q[150 * n + 5] ==
+        Approx(2 * M_PI).margin(1e-6));
+  CHECK(max_difference(model, plain.trial.q, shifted.trial.q, true) < 1e-4);
+  CHECK(max_difference(model, plain.trial.q, shifted.trial.q, true, true) < 1e-4);
+  CHECK(max_difference(model, plain.trial.q, shifted.trial.q, false) < 1e-4);
+}
+
 TEST_CASE("impossible smoothing options are errors", "[gom][smooth]") {
   const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
   const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), 30);

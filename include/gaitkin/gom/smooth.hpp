@@ -362,6 +362,21 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   }
   out.piece_count = pieces.size();
 
+  // The per-frame angles made continuous in time (multiples of 2 pi added where consecutive
+  // solved frames differ by more than pi): chunks are cold-started on their own, and a second
+  // difference across a 2 pi jump would be a huge, false acceleration.
+  std::vector<double> q0 = pf.q;
+  for (std::size_t k = 0; k < un; ++k) {
+    if (model.is_translation(static_cast<int>(k))) continue;
+    double previous = std::numeric_limits<double>::quiet_NaN();
+    for (std::size_t f = 0; f < F; ++f) {
+      double& v = q0[f * un + k];
+      if (!std::isfinite(v)) continue;
+      if (std::isfinite(previous)) v += 2.0 * M_PI * std::round((previous - v) / (2.0 * M_PI));
+      previous = v;
+    }
+  }
+
   // Information per coordinate and the noise model, from the per-frame solution.
   const std::size_t M = model.marker_count();
   out.information.assign(un, std::numeric_limits<double>::quiet_NaN());
@@ -373,7 +388,7 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   // inverted.
   auto load = [&](std::size_t f, bool invert) {
     set_measured_markers(model, d, markers_lab.data() + f * stride);
-    detail::evaluate(model, d, pf.coordinates(f), d.poses.data(), d.dof_axis.data(),
+    detail::evaluate(model, d, q0.data() + f * un, d.poses.data(), d.dof_axis.data(),
                      d.dof_point.data(), d.marker_lab.data());
     detail::normal_equations(model, d);
     if (!invert) return false;
@@ -500,7 +515,7 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
       for (std::size_t k = 0; k < un; ++k) noise[k] += noise_of_marker[m] * reach[m * un + k];
     const double sigma2 = out.noise_mm * out.noise_mm;
     for (std::size_t k = 0; k < un; ++k) {
-      for (std::size_t f = 0; f < F; ++f) x[f] = pf.q[f * un + k];
+      for (std::size_t f = 0; f < F; ++f) x[f] = q0[f * un + k];
       std::vector<double> acc(F, 0.0);
       std::vector<unsigned char> present(F, 0);
       add_second_differences(acc, present);
@@ -517,6 +532,7 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   // Starting point: the per-frame solution, bridged frames interpolated linearly.
   TrialResult& r = out.trial;
   r = pf;
+  r.q = q0;
   for (std::size_t p = 0; p < pieces.size(); ++p) {
     const auto [a, b] = pieces[p];
     std::size_t last = a;
@@ -527,7 +543,7 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
           for (std::size_t h = last + 1; h < f; ++h) {
             const double t = static_cast<double>(h - last) / static_cast<double>(f - last);
             for (std::size_t k = 0; k < un; ++k)
-              r.q[h * un + k] = (1.0 - t) * pf.q[last * un + k] + t * pf.q[f * un + k];
+              r.q[h * un + k] = (1.0 - t) * q0[last * un + k] + t * q0[f * un + k];
             out.bridged[h] = 1;
           }
         last = f;
