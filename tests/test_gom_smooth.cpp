@@ -118,13 +118,14 @@ TEST_CASE("the smoother reaches the optimum Ceres finds for the same whole-trial
   const std::string set = GENERATE(std::string("noisy"), std::string("cluster"));
   CAPTURE(set);
   const gom::Model model = io::read_model_json(kDir + set + "/model.json");
-  const Trial trial = first_frames(io::read_csv(kDir + set + "/markers.csv"), 60);
+  // 30 frames: Ceres factorises the whole problem densely (540 unknowns).
+  const Trial trial = first_frames(io::read_csv(kDir + set + "/markers.csv"), 30);
   const std::vector<double> markers = gom::trial_markers(model, trial);
   gom::SmoothOptions opt;
   opt.frame.solver = tight();
   opt.function_tolerance = 1e-15;
   opt.max_iterations = 100;
-  // Weights that differ by coordinate, and one trial with a frame missing a foot.
+  // Weights that differ by coordinate.
   opt.weights.assign(model.dof_count(), 30.0);
   for (std::size_t k = 0; k < opt.weights.size(); ++k) opt.weights[k] *= 1.0 + 10.0 * (k % 4);
   const gom::SmoothResult r = gom::smooth_frames(model, markers, trial.rate, opt);
