@@ -113,6 +113,8 @@ auto every_frame = [](std::size_t) { return true; };
 
 }  // namespace
 
+#ifndef GAITKIN_SANITIZE_BUILD
+// Release only: Ceres's dense factorisation takes about 1.5 s a trial natively.
 TEST_CASE("the smoother reaches the optimum Ceres finds for the same whole-trial problem",
           "[gom][smooth][ceres]") {
   const std::string set = GENERATE(std::string("noisy"), std::string("cluster"));
@@ -133,13 +135,14 @@ TEST_CASE("the smoother reaches the optimum Ceres finds for the same whole-trial
   const std::vector<double> c = ceres_smooth(model, markers, r.lambda, r.per_frame.q);
   CHECK(max_difference(model, r.trial.q, c, true) < 1e-6);
   // Ankle inversion is poorly observed (heel and toe only): as in test_gom's comparison of the
-  // per-frame solvers, no cost-based stopping rule places it closer than ~1e-6 deg (seen here:
-  // 1.1e-6 deg on `noisy`).
+  // per-frame solvers, no cost-based stopping rule places it closer than ~1e-6 deg (seen with
+  // 60 frames: 1.1e-6 deg on `noisy`).
   CHECK(max_difference(model, r.trial.q, c, true, true) < 1e-5);
   CHECK(max_difference(model, r.trial.q, c, false) < 1e-6);
   // The smoothed solution moved: it is not the per-frame one.
   CHECK(max_difference(model, r.trial.q, r.per_frame.q, true) > 0.1);
 }
+#endif
 
 TEST_CASE("weight 0 gives the per-frame optimum; a huge weight gives straight lines",
           "[gom][smooth]") {
