@@ -45,6 +45,7 @@ gom::SolverOptions tight() {
   return o;
 }
 
+#ifndef GAITKIN_SANITIZE_BUILD  // used by the Release-only cross-check
 /// The second differences of the coordinates, weighted: sqrt(lambda_k) (q_k,r - 2 q_k,r+1 +
 /// q_k,r+2), for Ceres.
 struct SecondDifference {
@@ -93,6 +94,7 @@ std::vector<double> ceres_smooth(const gom::Model& model, const std::vector<doub
   REQUIRE(s.IsSolutionUsable());
   return q;
 }
+#endif
 
 /// Largest |a - b| over the angles (degrees; `inversions` selects the ankle inversions or the
 /// other angles) or, with `angles` false, the translations (mm).
@@ -144,8 +146,7 @@ TEST_CASE("the smoother reaches the optimum Ceres finds for the same whole-trial
 }
 #endif
 
-TEST_CASE("weight 0 gives the per-frame optimum; a huge weight gives straight lines",
-          "[gom][smooth]") {
+TEST_CASE("weight 0 gives the per-frame optimum, a huge weight straight lines", "[gom][smooth]") {
   const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
   const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), 50);
   gom::SmoothOptions opt;
@@ -275,6 +276,12 @@ TEST_CASE("impossible smoothing options are errors", "[gom][smooth]") {
   CHECK_THROWS_AS(gom::smooth_frames(model, m, 100.0, opt), InvalidArgument);
   opt = {};
   opt.max_gap_s = -0.1;
+  CHECK_THROWS_AS(gom::smooth_frames(model, m, 100.0, opt), InvalidArgument);
+  opt = {};
+  opt.signal_floor = -1.0;
+  CHECK_THROWS_AS(gom::smooth_frames(model, m, 100.0, opt), InvalidArgument);
+  opt = {};
+  opt.signal_cutoff_hz = 50.0;  // the Nyquist frequency at 100 Hz
   CHECK_THROWS_AS(gom::smooth_frames(model, m, 100.0, opt), InvalidArgument);
 }
 

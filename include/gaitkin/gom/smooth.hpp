@@ -313,6 +313,8 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   if (opt.frame.method == Method::Segment)
     throw_expected("SmoothOptions::frame.method", "Analytic or Ceres", "Segment");
   if (!(opt.max_gap_s >= 0.0)) throw_expected("SmoothOptions::max_gap_s", ">= 0", opt.max_gap_s);
+  if (!(opt.signal_floor >= 0.0) || !std::isfinite(opt.signal_floor))
+    throw_expected("SmoothOptions::signal_floor", ">= 0", opt.signal_floor);
   if (opt.window_frames <= 2 * opt.overlap_frames + 2)
     throw_expected("SmoothOptions::window_frames",
                    "> 2 x overlap_frames + 2 = " + std::to_string(2 * opt.overlap_frames + 2),
