@@ -208,7 +208,12 @@ TEST_CASE("per-frame flags: markers that carried each frame, bridged frames, pie
 
 TEST_CASE("windows: a long piece solved in overlapping windows equals one solve", "[gom][smooth]") {
   const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
-  const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), 1000);
+#ifdef GAITKIN_SANITIZE_BUILD
+  const std::size_t frames = 700;  // two windows still; the sanitizer build runs ~20x slower
+#else
+  const std::size_t frames = 1000;
+#endif
+  const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), frames);
   // The automatic weights; windows of 600 frames overlapping by 200 (measured on the whole
   // trial: 2.6e-4 deg and 1.5e-4 mm at most; 0.59 deg with an overlap of 50 frames, 1.3e-6 deg
   // with 300: combinations of coordinates the markers hardly see are smoothed far more than
@@ -221,11 +226,13 @@ TEST_CASE("windows: a long piece solved in overlapping windows equals one solve"
   CHECK(max_difference(model, whole.trial.q, windowed.trial.q, true) < 1e-3);
   CHECK(max_difference(model, whole.trial.q, windowed.trial.q, true, true) < 1e-3);
   CHECK(max_difference(model, whole.trial.q, windowed.trial.q, false) < 1e-3);
+#ifndef GAITKIN_SANITIZE_BUILD
   // Two threads run the windows: the same numbers, bit for bit.
   opt.frame.threads = 2;
   const gom::SmoothResult two = gom::smooth_trial(model, trial, opt);
   CHECK(std::memcmp(two.trial.q.data(), windowed.trial.q.data(),
                     two.trial.q.size() * sizeof(double)) == 0);
+#endif
 }
 
 TEST_CASE("angles 2 pi apart in the per-frame solution are made continuous before smoothing",

@@ -96,7 +96,8 @@ void report_smoothing(const gom::Model& model, const gom::SmoothResult& s, bool 
   std::fprintf(stderr, ":");
   for (int k = 0; k < model.dof_count(); ++k)
     std::fprintf(stderr, " %s %.3g", model.coordinate_names()[k].c_str(), s.weights[k]);
-  std::fprintf(stderr, "\nsmooth: %zu piece%s, %zu frame%s bridged, %zu frame%s in no piece (NaN)\n",
+  std::fprintf(stderr,
+               "\nsmooth: %zu piece%s, %zu frame%s bridged, %zu frame%s in no piece (NaN)\n",
                s.piece_count, s.piece_count == 1 ? "" : "s", bridged, bridged == 1 ? "" : "s",
                outside, outside == 1 ? "" : "s");
 }
