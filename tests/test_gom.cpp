@@ -37,9 +37,12 @@
 
 // The per-frame path must not allocate: every allocation is counted (checked below).
 #include "support/count_allocations.hpp"
+#include "support/gom_helpers.hpp"
 
 using namespace gaitkin;
 using gom::JointType;
+using test::first_frames;
+using test::tight;
 
 namespace {
 
@@ -52,26 +55,9 @@ constexpr std::size_t kFrames = 200;  // the sanitizer build runs ~20x slower
 constexpr std::size_t kFrames = 1000;
 #endif
 
-/// Tight stopping rules, for comparisons at the 1e-9 level (allowed: tighter than Ceres's).
-gom::SolverOptions tight() {
-  gom::SolverOptions o;
-  o.function_tolerance = 1e-16;
-  o.gradient_tolerance = 1e-14;
-  o.parameter_tolerance = 1e-15;
-  o.max_iterations = 100;
-  return o;
-}
-
 /// Coordinate k in output units: degrees for angles, mm for translations.
 double out_units(const gom::Model& m, int k, double v) {
   return m.is_translation(k) ? v : v * kDeg;
-}
-
-/// The first `frames` frames of a trial.
-Trial first_frames(Trial t, std::size_t frames) {
-  frames = std::min(frames, t.frame_count());
-  t.positions.resize(frames * t.point_count() * 3);
-  return t;
 }
 
 /// A smooth noise-free motion: every coordinate a sum of two sinusoids (gait-like ranges),

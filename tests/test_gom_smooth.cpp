@@ -21,29 +21,17 @@
 #undef CHECK
 #include <catch2/catch.hpp>
 
+#include "support/gom_helpers.hpp"
 #include "support/smooth_baselines.hpp"
 
 using namespace gaitkin;
+using test::first_frames;
+using test::tight;
 
 namespace {
 
 const std::string kDir = std::string(GAITKIN_TEST_DATA_DIR) + "/synthetic/";
 constexpr double kDeg = 180.0 / M_PI;
-
-Trial first_frames(Trial t, std::size_t frames) {
-  frames = std::min(frames, t.frame_count());
-  t.positions.resize(frames * t.point_count() * 3);
-  return t;
-}
-
-gom::SolverOptions tight() {
-  gom::SolverOptions o;
-  o.function_tolerance = 1e-16;
-  o.gradient_tolerance = 1e-14;
-  o.parameter_tolerance = 1e-15;
-  o.max_iterations = 100;
-  return o;
-}
 
 #ifndef GAITKIN_SANITIZE_BUILD  // used by the Release-only cross-check
 /// The second differences of the coordinates, weighted: sqrt(lambda_k) (q_k,r - 2 q_k,r+1 +

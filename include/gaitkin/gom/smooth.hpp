@@ -153,20 +153,15 @@ inline double second_difference_penalty(const double* q, std::size_t frames, int
   return p;
 }
 
-/// What frame_terms() computes besides the cost.
-enum class Terms { Cost, System };
-
 /// The data cost of frame `f` at q (its markers loaded into `d` by set_measured_markers()),
-/// and, with Terms::System, its gradient and J^T W J stored at row `i` of `sys`.
-inline double frame_terms(const Model& model, Data& d, const double* q, BandedSystem& sys,
-                          std::size_t i, Terms terms) {
+/// with its gradient and J^T W J stored at row `i` of `sys`.
+inline double frame_system(const Model& model, Data& d, const double* q, BandedSystem& sys,
+                           std::size_t i) {
   const double c = evaluate(model, d, q, d.poses.data(), d.dof_axis.data(), d.dof_point.data(),
                             d.marker_lab.data());
-  if (terms == Terms::System) {
-    normal_equations(model, d);
-    sys.H[i] = d.H;
-    sys.g[i] = d.g;
-  }
+  normal_equations(model, d);
+  sys.H[i] = d.H;
+  sys.g[i] = d.g;
   return c;
 }
 
@@ -247,15 +242,16 @@ inline int smooth_window(const Model& model, const double* markers, std::size_t 
   std::vector<double> c0, c1, c2;
   second_difference_gram(F, c0, c1, c2);
   std::vector<double> trial(F * static_cast<std::size_t>(n));
-  auto total_cost = [&](const double* qq, Terms terms) {
+  // C at qq, with the system (J^T W J and the gradient of C) at qq in sys.
+  auto total_cost = [&](const double* qq) {
     double c = 0.0;
     for (std::size_t i = 0; i < F; ++i) {
       set_measured_markers(model, d, markers + (f0 + i) * stride);
-      c += frame_terms(model, d, qq + i * n, sys, i, terms);
+      c += frame_system(model, d, qq + i * n, sys, i);
     }
-    return c + second_difference_penalty(qq, F, n, lambda, terms == Terms::Cost ? nullptr : &sys.g);
+    return c + second_difference_penalty(qq, F, n, lambda, &sys.g);
   };
-  double cost = total_cost(q, Terms::System);
+  double cost = total_cost(q);
   double mu = 0.0;
   bool factored = false;
   int it = 0;
@@ -274,7 +270,7 @@ inline int smooth_window(const Model& model, const double* markers, std::size_t 
     for (std::size_t i = 0; i < F; ++i)
       for (int k = 0; k < n; ++k) trial[i * n + k] = q[i * n + k] + sys.x[i * n + k];
     // The system at the candidate straight away: Gauss-Newton steps are almost always taken.
-    const double trial_cost = total_cost(trial.data(), Terms::System);
+    const double trial_cost = total_cost(trial.data());
     if (std::isfinite(trial_cost) && trial_cost <= cost) {
       std::copy(trial.begin(), trial.end(), q);
       const double change = cost - trial_cost;
@@ -291,7 +287,7 @@ inline int smooth_window(const Model& model, const double* markers, std::size_t 
         *converged = true;
         break;
       }
-      cost = total_cost(q, Terms::System);  // the system back at q
+      cost = total_cost(q);  // the system back at q
       factored = false;
     }
   }
