@@ -3,7 +3,7 @@
 //
 //   kinect_render DIR [--frames N] [--rate HZ] [--start MM] [--end MM] [--stride S]
 //                     [--skeleton-error MM] [--ir-noise X] [--seed N]
-//                     [--occlude LANDMARK:FROM:TO] [--overwrite]
+//                     [--occlude LANDMARK:FROM:TO] [--standing] [--overwrite]
 //
 // DIR gets the recording (ir_*.pgm, depth_*.pgm, frames.csv, skeleton.csv: the format
 // `gaitkin kinect` reads), truth.csv (the twelve landmarks and SACR in the gait frame, mm, as
@@ -29,7 +29,7 @@ namespace {
 const char* const kUsage =
     "usage: kinect_render DIR [--frames N] [--rate HZ] [--start MM] [--end MM] [--stride S]\n"
     "                         [--skeleton-error MM] [--ir-noise X] [--seed N]\n"
-    "                         [--occlude LANDMARK:FROM:TO] [--overwrite]\n"
+    "                         [--occlude LANDMARK:FROM:TO] [--standing] [--overwrite]\n"
     "Writes a synthetic Kinect v2 recording of a subject walking toward the sensor into DIR\n"
     "(frames, skeleton), its truth (truth.csv, gait frame, mm) and the subject (subject.json).\n"
     "  --frames N            frames to render (default 30)\n"
@@ -41,6 +41,8 @@ const char* const kUsage =
     "  --ir-noise X          SD of the IR noise, of full brightness (default 0.015)\n"
     "  --seed N              of every random draw (default 1)\n"
     "  --occlude L:FROM:TO   hide landmark L (RASI ... LTOE) in frames FROM to TO-1\n"
+    "  --standing            stand still at --start instead (joints at 0, feet flat): a\n"
+    "                        static trial for `gaitkin angles --method gom --static`\n"
     "  --overwrite           replace a recording already in DIR\n";
 
 struct UsageError : std::runtime_error {
@@ -83,7 +85,7 @@ void occlusion(const char* text, gaitkin::KinectWalkOptions& o) {
 int run(int argc, char** argv) {
   gaitkin::KinectWalkOptions o;
   std::string dir;
-  bool overwrite = false;
+  bool overwrite = false, walk_given = false;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
     const auto value = [&]() -> const char* {
@@ -101,8 +103,10 @@ int run(int argc, char** argv) {
       o.start_mm = number(a, value(), 800, 4500);
     } else if (!std::strcmp(a, "--end")) {
       o.end_mm = number(a, value(), 800, 4500);
+      walk_given = true;
     } else if (!std::strcmp(a, "--stride")) {
       o.stride_s = number(a, value(), 0.3, 5);
+      walk_given = true;
     } else if (!std::strcmp(a, "--skeleton-error")) {
       o.skeleton_error_mm = number(a, value(), 0, 200);
     } else if (!std::strcmp(a, "--ir-noise")) {
@@ -111,6 +115,8 @@ int run(int argc, char** argv) {
       o.seed = static_cast<unsigned>(whole(a, value(), 0, 4294967295.0));
     } else if (!std::strcmp(a, "--occlude")) {
       occlusion(value(), o);
+    } else if (!std::strcmp(a, "--standing")) {
+      o.standing = true;
     } else if (!std::strcmp(a, "--overwrite")) {
       overwrite = true;
     } else if (a[0] == '-' && a[1] != '\0') {
@@ -122,6 +128,8 @@ int run(int argc, char** argv) {
     }
   }
   if (dir.empty()) throw UsageError("expected DIR, the folder to write");
+  if (o.standing && walk_given)
+    throw UsageError("--end and --stride describe the walk: a --standing subject stays at --start");
   if (o.occl_to > o.frames)
     throw UsageError("--occlude: TO is beyond the last frame (" + std::to_string(o.frames) + ")");
   struct stat st {};
@@ -138,9 +146,13 @@ int run(int argc, char** argv) {
   gaitkin::io::write_csv(dir + "/truth.csv", gaitkin::kinect_walk_truth(frames, o.rate, true));
   gaitkin::io::write_subject_json(dir + "/subject.json", gaitkin::kinect_walk_subject());
   std::fprintf(stderr,
-               "kinect_render: %d frames at %g Hz, %g to %g mm, skeleton error %g mm, seed %u%s "
+               "kinect_render: %d frames at %g Hz, %s, skeleton error %g mm, seed %u%s "
                "-> %s (recording, truth.csv, subject.json)\n",
-               o.frames, o.rate, o.start_mm, o.end_mm, o.skeleton_error_mm, o.seed,
+               o.frames, o.rate,
+               (o.standing ? "standing at " + gaitkin::detail::concat(o.start_mm) + " mm"
+                           : gaitkin::detail::concat(o.start_mm, " to ", o.end_mm, " mm"))
+                   .c_str(),
+               o.skeleton_error_mm, o.seed,
                o.occl_from >= 0
                    ? (", " + o.occluded + " hidden in frames " + std::to_string(o.occl_from) + "-" +
                       std::to_string(o.occl_to - 1))

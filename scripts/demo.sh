@@ -103,24 +103,45 @@ echo
 
 echo "== the thesis's accuracy analysis on a rendered Kinect v2 recording (examples/kinect_render;"
 echo "   rendered data, not a real Kinect: docs/kinect.md). IR markers tracked (gaitkin kinect),"
-echo "   Plug-in-Gait on them and the Kinect skeleton's own angles, each against Plug-in-Gait on"
-echo "   the rendered truth"
+echo "   Plug-in-Gait on them, global optimisation on them (calibrated on a rendered standing"
+echo "   trial, tracked the same way) and the Kinect skeleton's own angles, each against"
+echo "   Plug-in-Gait on the rendered truth"
 kw=out/kinect_walk
+ks=out/kinect_static
 build/release/examples/kinect_render "$kw" --frames 60 --start 3000 --end 1500 --skeleton-error 20 \
   --seed 1 --occlude LKNE:20:24 --overwrite 2> out/kinect_render.log
 tail -1 out/kinect_render.log
+build/release/examples/kinect_render "$ks" --frames 10 --start 2200 --standing --skeleton-error 20 \
+  --seed 2 --overwrite 2> out/kinect_render_static.log
+tail -1 out/kinect_render_static.log
 "$gk" kinect "$kw" --frame gait --out out/kinect_markers.csv 2> out/kinect_track.log
+"$gk" kinect "$ks" --frame gait --out out/kinect_static_markers.csv 2> out/kinect_track_static.log
 awk '/frames tracked/ { n++; if ($2 + 0 < m || m == "") m = $2 + 0 } END { printf "tracked: %d landmarks, the least seen in %d of 60 frames (LKNE, hidden for 4)\n", n, m }' out/kinect_track.log
 "$gk" angles "$kw/truth.csv" --subject "$kw/subject.json" --up +z --out out/kinect_truth_angles.csv 2> /dev/null
 "$gk" angles out/kinect_markers.csv --subject "$kw/subject.json" --up +z --out out/kinect_ir_angles.csv 2> /dev/null
+kgom=(out/kinect_markers.csv --subject "$kw/subject.json" --static out/kinect_static_markers.csv
+      --method gom --no-heel --up +z)
+"$gk" angles "${kgom[@]}" --out out/kinect_gom_angles.csv 2> out/kinect_gom.log
+"$gk" angles "${kgom[@]}" --smooth --out out/kinect_gom_smooth_angles.csv 2> out/kinect_gom_smooth.log
 "$gk" angles --kinect-skeleton "$kw/skeleton.csv" --out out/kinect_skeleton_angles.csv 2> /dev/null
 kcols=LPelvisAngles_X,RHipAngles_X,RHipAngles_Y,RKneeAngles_X,RAnkleAngles_X,LHipAngles_X,LKneeAngles_X,LAnkleAngles_X
-"$gk" agree out/kinect_truth_angles.csv out/kinect_ir_angles.csv --columns "$kcols" --format csv > out/kinect_agreement_ir.csv
-"$gk" agree out/kinect_truth_angles.csv out/kinect_skeleton_angles.csv --columns "$kcols" --format csv > out/kinect_agreement_skeleton.csv
-printf '%-16s | %-29s | %-29s\n' "" "IR markers + Plug-in-Gait" "Kinect skeleton (chapter 2)"
-printf '%-16s | %6s %6s %8s %6s | %6s %6s %8s %6s\n' angle r CCC "ICC(A,1)" RMSE r CCC "ICC(A,1)" RMSE
-paste -d, out/kinect_agreement_ir.csv out/kinect_agreement_skeleton.csv | awk -F, 'NR > 1 && $1 != "average" {
-  printf "%-16s | %6.3f %6.3f %8.3f %6.2f | %6.3f %6.3f %8.3f %6.2f\n", $1, $3, $6, $9, $15, $21, $24, $27, $33 }'
+for v in ir gom gom_smooth skeleton; do
+  "$gk" agree out/kinect_truth_angles.csv "out/kinect_${v}_angles.csv" --columns "$kcols" --format csv \
+    > "out/kinect_agreement_$v.csv"
+done
+printf '%-15s|%-31s|%-31s|%-31s\n' "" " IR markers + Plug-in-Gait" " IR markers + constraints (gom)" \
+  " Kinect skeleton (chapter 2)"
+printf '%-15s|%7s %6s %8s %6s |%7s %6s %8s %6s |%7s %6s %8s %6s\n' angle r CCC "ICC(A,1)" RMSE \
+  r CCC "ICC(A,1)" RMSE r CCC "ICC(A,1)" RMSE
+paste -d, out/kinect_agreement_ir.csv out/kinect_agreement_gom.csv out/kinect_agreement_skeleton.csv |
+  awk -F, 'NR > 1 && $1 != "average" {
+  printf "%-15s|%7.3f %6.3f %8.3f %6.2f |%7.3f %6.3f %8.3f %6.2f |%7.3f %6.3f %8.3f %6.2f\n", $1, $3, $6, $9, $15, $21, $24, $27, $33, $39, $42, $45, $51 }'
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
+         $1 == "average" { printf "%s", $c; exit }' out/kinect_agreement_gom.csv > out/kinect_rmse_gom.txt
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
+         $1 == "average" { printf "%s", $c; exit }' out/kinect_agreement_gom_smooth.csv > out/kinect_rmse_gom_smooth.txt
+printf 'gom with --smooth (the whole walk at once, docs/gom.md): mean RMSE %.2f deg, per frame %.2f deg\n' \
+  "$(cat out/kinect_rmse_gom_smooth.txt)" "$(cat out/kinect_rmse_gom.txt)"
 echo "(degrees; r undefined where the rendered angle is constant; pelvis tilt rests on SACR"
 echo " estimated from the skeleton's SpineBase, as in the thesis)"
 echo
@@ -140,6 +161,6 @@ echo "demo: agreement with Vicon per angle: out/agreement_with_vicon.csv"
 echo "demo: kinetics (ground reaction, joint forces, moments, powers): out/kinetics.csv, agreement out/agreement_kinetics_with_vicon.csv"
 echo "demo: norms and scores: out/norms.json, out/summary.json (spatiotemporal parameters, GVS, GPS)"
 echo "demo: batch database: out/results.sqlite (docs/batch.md: schema and queries)"
-echo "demo: the Kinect analysis: out/kinect_walk (recording, truth.csv, subject.json), out/kinect_markers.csv, agreement out/kinect_agreement_ir.csv and out/kinect_agreement_skeleton.csv"
+echo "demo: the Kinect analysis: out/kinect_walk and out/kinect_static (recordings, truth.csv, subject.json), out/kinect_markers.csv, agreement out/kinect_agreement_{ir,gom,gom_smooth,skeleton}.csv"
 echo "demo: the clinical report: out/report.html (open it: xdg-open out/report.html, or file://$(pwd)/out/report.html)"
 echo "demo: more: build/release/examples/cli/gaitkin --help"

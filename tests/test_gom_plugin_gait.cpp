@@ -325,6 +325,9 @@ TEST_CASE("Plug-in-Gait gom calibration rejects what it cannot do", "[gom][plugi
   for (std::size_t f = 0; f < st.frame_count(); ++f)
     st.point(f, hee).setConstant(std::numeric_limits<double>::quiet_NaN());
   CHECK_THROWS_WITH(pig_gom_calibrate(fx.pig, st), Catch::Contains("no frame of the static trial"));
+  // The walking trial given as the static one: its markers do not sit still in their segments,
+  // and the calibration says so instead of averaging them.
+  CHECK_THROWS_WITH(pig_gom_calibrate(fx.pig, fx.movement), Catch::Contains("a walking trial"));
 }
 
 TEST_CASE("a missing foot marker leaves the frame unsolved, never garbage", "[gom][plugin_gait]") {

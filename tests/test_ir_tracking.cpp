@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "gaitkin/io/csv.hpp"
 #include "gaitkin/io/kinect_recording.hpp"
 #include "gaitkin/io/pgm.hpp"
 #include "gaitkin/kinect/image.hpp"
@@ -556,4 +557,63 @@ TEST_CASE("one marker of a pair hidden: the landmark is NaN, never a guess", "[i
   CHECK(g.false_positive == 0);
   CHECK(g.swaps == 0);
   CHECK(g.rate() >= 0.95);
+}
+
+TEST_CASE("a standing render: every landmark still, tracked, the feet flat", "[ir][tracking]") {
+  // The static trial the global optimisation is calibrated on (demo, docs/kinect.md): the
+  // subject at the start distance with hips, knees and ankles at 0, the toe 140 mm in front of
+  // the ankle and 45 mm below it.
+  gaitkin::KinectWalkOptions ro;
+  ro.standing = true;
+  ro.start_mm = 2200;
+  ro.seed = 2;
+  const int frames = 4;
+  const auto still = render_walk(ro, frames);
+  const Eigen::Matrix3d G = gaitkin::gait_frame_in_camera();
+  for (int i = 1; i < frames; ++i)
+    for (std::size_t l = 0; l < 12; ++l)
+      CHECK((still[i].landmark[l] - still[0].landmark[l]).norm() == 0.0);
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Vector3d ank = G.transpose() * still[0].landmark[side * 6 + 4];
+    const Eigen::Vector3d toe = G.transpose() * still[0].landmark[side * 6 + 5];
+    const Eigen::Vector3d kne = G.transpose() * still[0].landmark[side * 6 + 2];
+    CHECK(toe.x() - ank.x() == Approx(140.0).margin(1e-9));
+    CHECK(toe.z() - ank.z() == Approx(-45.0).margin(1e-9));
+    CHECK(kne.x() - ank.x() == Approx(10.0).margin(1e-9));  // straight legs: knee over ankle
+  }
+  const Figures g = run(gaitkin::gaitkin_human_marker_set(), {}, still);
+  CHECK(g.swaps == 0);
+  CHECK(g.rate() == 1.0);
+}
+
+TEST_CASE("the bundled recording: tracked, it is its truth", "[ir][tracking][io]") {
+  // tests/data/kinect/walk (PROVENANCE.md: kinect_render, four frames, seed 1): the recording a
+  // user can track without rendering one. Every landmark the tracker reports lies within 3 mm
+  // of truth.csv (gait frame); LANK and LTOE are not found in the first frame, where the left
+  // foot swings with its toe 150 mm below the ankle (documented there), and are NaN.
+  const std::string dir = std::string(GAITKIN_TEST_DATA_DIR) + "/kinect/walk";
+  const gaitkin::Camera cam(gaitkin::kinect_v2_ir_intrinsics());
+  gaitkin::io::RecordingOptions opt;
+  opt.gait_frame = true;
+  const gaitkin::Trial tracked =
+      gaitkin::io::track_recording(dir, cam, gaitkin::gaitkin_human_marker_set(), opt);
+  const gaitkin::Trial truth = gaitkin::io::read_csv(dir + "/truth.csv");
+  REQUIRE(tracked.frame_count() == 4);
+  REQUIRE(truth.frame_count() == 4);
+  CHECK(tracked.rate == Approx(30.0));
+  std::size_t seen = 0;
+  for (std::size_t f = 0; f < 4; ++f)
+    for (const char* name : gaitkin::kKinectWalkLandmarks) {
+      const Eigen::Vector3d p = tracked.point(f, tracked.index_of(name));
+      const Eigen::Vector3d t = truth.point(f, truth.index_of(name));
+      REQUIRE(t.allFinite());
+      if (!p.allFinite()) {
+        CHECK(f == 0);
+        continue;
+      }
+      ++seen;
+      INFO(name << " in frame " << f);
+      CHECK((p - t).norm() < 3.0);
+    }
+  CHECK(seen == 46);
 }

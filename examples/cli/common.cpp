@@ -103,8 +103,19 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool qu
   if (o.static_path.empty()) return out;
   out.static_trial = read_input(o.static_path, quiet);
   const Trial& st = *out.static_trial;
-  const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, marker_prefix(o, st));
   std::FILE* log = quiet ? nullptr : stderr;
+  // Plug-in-Gait's foot offsets come from the static HEE-TOE axis. A static trial without
+  // heels (a Kinect's twelve front landmarks) with --no-heel keeps the subject's offsets.
+  const std::string prefix = marker_prefix(o, st);
+  if (o.no_heel && !pig_static_has_heels(st, prefix)) {
+    if (log)
+      std::fprintf(log,
+                   "static calibration: '%s' has no LHEE/RHEE (--no-heel): the feet keep the "
+                   "subject's StaticPlantFlex and StaticRotOff (0 where it has none)\n",
+                   o.static_path.c_str());
+    return out;
+  }
+  const PigStaticCalibration cal = pig_static_calibration(PigModel(m), st, prefix);
   if (log)
     std::fprintf(log,
                  "static calibration from %s (frames used: L %zu, R %zu; pelvis within %.1f mm of "

@@ -215,7 +215,10 @@ void bind_gom(py::module_& m) {
       [](const PyTrial& st, py::handle subject, const std::string& knee, const std::string& ankle,
          bool heel, const std::string& prefix) {
         gaitkin::SubjectMeasurements s = measurements_from(subject, &st.trial);
-        s = gaitkin::pig_static_calibration(gaitkin::PigModel(s), st.trial, prefix).applied_to(s);
+        // Without heels (heel=False) a static trial may lack HEE: the feet keep the subject's
+        // offsets, as `gaitkin angles --no-heel` does.
+        if (heel || gaitkin::pig_static_has_heels(st.trial, prefix))
+          s = gaitkin::pig_static_calibration(gaitkin::PigModel(s), st.trial, prefix).applied_to(s);
         gom::PigGomOptions o;
         o.knee = gom::joint_type_from_string(knee);
         o.ankle = gom::joint_type_from_string(ankle);
@@ -230,7 +233,9 @@ void bind_gom(py::module_& m) {
       },
       py::arg("static"), py::arg("subject") = py::none(), py::arg("knee") = "ball",
       py::arg("ankle") = "universal", py::arg("heel") = true, py::arg("prefix") = "",
-      "the Plug-in-Gait lower body calibrated on a static trial (docs/gom.md)");
+      "the Plug-in-Gait lower body calibrated on a static trial (docs/gom.md); with "
+      "heel=False the static trial may lack LHEE/RHEE, and the feet then keep the subject's "
+      "StaticPlantFlex/StaticRotOff");
 
   m.def(
       "solve",

@@ -102,6 +102,29 @@ def test_plugin_gait_model_equals_the_command_line(vicon, cli, tmp_path, movemen
     assert (r["markers_used"] == 16).mean() > 0.9
 
 
+def test_a_static_trial_without_heels_keeps_the_subjects_foot_offsets(vicon, cli, tmp_path,
+                                                                       movement):
+    # heel=False: a static trial without LHEE/RHEE (a Kinect's front landmarks) calibrates the
+    # chain, the feet keeping Test.vsk's offsets, which Nexus computed from this static: the
+    # angles equal those calibrated on the same static with its heels.
+    full = tmp_path / "static.csv"
+    subprocess.run([cli, "convert", str(vicon / "Static_trial.c3d"), str(full)], check=True,
+                   capture_output=True)
+    rows = full.read_text().splitlines()
+    keep = [i for i, c in enumerate(rows[0].split(",")) if not c.startswith(("LHEE_", "RHEE_"))]
+    assert len(keep) == len(rows[0].split(",")) - 6
+    noheel = tmp_path / "static_noheel.csv"
+    noheel.write_text("\n".join(",".join(r.split(",")[i] for i in keep) for r in rows) + "\n")
+    vsk = str(vicon / "Test.vsk")
+    with pytest.raises(ValueError):  # with heels the HEE-TOE calibration needs them
+        gom.plugin_gait_model(gaitkin.read_trial(str(noheel)), vsk)
+    a = gom.solve(gom.plugin_gait_model(gaitkin.read_trial(str(full)), vsk, heel=False), movement)
+    b = gom.solve(gom.plugin_gait_model(gaitkin.read_trial(str(noheel)), vsk, heel=False),
+                  movement)
+    for name, value in a["plugin_gait"].items():
+        np.testing.assert_allclose(b["plugin_gait"][name], value, atol=1e-5, err_msg=name)
+
+
 def test_bad_options_raise(clean, tmp_path):
     _, trial, model = clean
     with pytest.raises(ValueError, match="method"):

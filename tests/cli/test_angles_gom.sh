@@ -80,6 +80,27 @@ n="$data/synthetic/noisy"
 "$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth --out sm.csv 2>err.txt; rc=$?
 check "--smooth (automatic weights) runs and writes the model's coordinates" '[ $rc -eq 0 ] && [ $(wc -l < sm.csv) -eq 1001 ] && [ "$(head -1 sm.csv)" = "$(head -1 pf.csv)" ]'
 check "--smooth reports the noise model, the weights and the pieces" 'grep -Eq "^smooth: automatic weights \(marker noise [0-9.]+ mm\): pelvis_tx " err.txt && grep -q "^smooth: 1 piece, 0 frames bridged" err.txt'
+# A static trial without heel markers (a Kinect's front landmarks) with --no-heel: the feet keep
+# the subject's static offsets, which Test.vsk holds (Nexus computed them from this static), so
+# the angles equal those of the same static with its heels.
+"$gk" convert "$v/Static_trial.c3d" st_heel.csv 2>/dev/null
+noheel() { awk -F, -v OFS=, 'NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i !~ /^[LR]HEE_/ }
+  { o = ""; for (i = 1; i <= NF; i++) if (keep[i]) o = o (o == "" ? "" : ",") $i; print o }' "$1"; }
+noheel st_heel.csv > st_noheel.csv
+"$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static st_heel.csv \
+  --method gom --no-heel --out nh_heel.csv 2>/dev/null
+"$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static st_noheel.csv \
+  --method gom --no-heel --out nh_noheel.csv 2>err.txt; rc=$?
+check "--no-heel takes a static trial without HEE and says the feet keep the subject's offsets" '[ $rc -eq 0 ] && grep -q "has no LHEE/RHEE (--no-heel): the feet keep the subject" err.txt'
+"$gk" agree nh_heel.csv nh_noheel.csv --format csv > agree_nh.csv 2>/dev/null
+same_ok() { awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
+                     { if (!c || $c == "" || $c > 1e-5) bad = 1; n++ } END { exit bad || !c || n < 30 }' agree_nh.csv; }
+check "... and its angles equal those calibrated with the heels (RMSE < 1e-5)" same_ok
+"$gk" convert "$v/Movement_trial.c3d" mv_heel.csv 2>/dev/null
+noheel mv_heel.csv > mv_noheel.csv
+"$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static mv_noheel.csv \
+  --method gom --no-heel --out walk_static.csv 2>err.txt; rc=$?
+check "a walking trial given as the static one is refused without heels too" '[ $rc -eq 1 ] && grep -q "is this a walking trial" err.txt && [ ! -e walk_static.csv ]'
 # Pooled over the 15 angles, the smoothed RMSE against the truth is below the per-frame one.
 pooled() { "$gk" agree "$n/truth.csv" "$1" --format csv 2>/dev/null | awk -F, 'NR==1 { for (i = 1; i <= NF; i++) { if ($i == "rmse") c = i; if ($i == "variable" || $i == "column") k = i } next }
   $k !~ /pelvis_t[xyz]|average/ { s += $c * $c; n++ } END { if (n != 15) exit 1; printf "%.4f\n", sqrt(s / n) }'; }

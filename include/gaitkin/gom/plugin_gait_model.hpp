@@ -30,6 +30,7 @@
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/model.hpp"
 #include "gaitkin/pig/lower_body.hpp"
+#include "gaitkin/pig/static_calibration.hpp"
 #include "gaitkin/pig/trial_runner.hpp"
 #include "gaitkin/rigid_fit.hpp"
 #include "gaitkin/segment_frame.hpp"
@@ -129,7 +130,8 @@ inline std::vector<std::pair<std::string, int>> pig_gom_markers(bool sacr, bool 
 /// `pig` should carry the subject's static offsets (pig_static_calibration()): the angles use
 /// the corrected foot, as in the movement trial. Throws InvalidArgument for a knee or ankle
 /// joint type other than those of PigGomOptions, a universal ankle below a hinge or universal
-/// knee, or when no static frame has every marker and segment valid.
+/// knee, when no static frame has every marker and segment valid, or when the pelvis moved over
+/// 100 mm (pig_check_static_pelvis(): a walking trial given as the static one).
 inline PigGomModel pig_gom_calibrate(const PigModel& pig, const Trial& static_trial,
                                      const PigGomOptions& opt = {}) {
   static_trial.validate();
@@ -150,6 +152,8 @@ inline PigGomModel pig_gom_calibrate(const PigModel& pig, const Trial& static_tr
         "universal");
   const PigMarkerIndex ix = pig_find_markers(static_trial, opt.subject_prefix,
                                              opt.heel ? PigFoot::Static : PigFoot::Corrected);
+  pig_check_static_pelvis(static_trial, static_cast<std::size_t>(ix.index[kLASI]),
+                          static_cast<std::size_t>(ix.index[kRASI]));
   const bool sacr = !pig_has_psis(ix);
   const std::vector<std::pair<std::string, int>> names = pig_gom_markers(sacr, opt.heel);
   std::vector<int> pig_index;  // PigMarker of each gom marker

@@ -6,9 +6,11 @@
 /// rendered through the camera model (with its distortion) into 512 x 424 IR frames (bloomed
 /// bright disks, textured background, noise) and depth frames (the body as capsules, a skin
 /// patch under each landmark, invalid zero depth on the markers, noise growing with distance),
-/// plus a 25-joint skeleton with a chosen joint error. io::write_rendered_recording() writes
-/// the recording format of docs/kinect.md; kinect_walk_truth() and kinect_walk_subject() give
-/// the truth as markers and the subject's measurements.
+/// plus a 25-joint skeleton with a chosen joint error. With KinectWalkOptions::standing the
+/// subject stands still at the start distance instead (hips, knees and ankles at 0, the feet
+/// flat): the static trial the global optimisation is calibrated on. io::write_rendered_recording()
+/// writes the recording format of docs/kinect.md; kinect_walk_truth() and kinect_walk_subject()
+/// give the truth as markers and the subject's measurements.
 ///
 /// Ground truth: a landmark is the skin point between its two markers (the depth a
 /// time-of-flight sensor sees there); the markers' centres sit one marker radius in front.
@@ -52,6 +54,9 @@ struct KinectWalkOptions {
   std::string occluded = "LANK";
   int occl_from = -1, occl_to = -1;
   bool occlude_one = false;  ///< hide only the first marker of the pair (the landmark is unseen)
+  /// Stand still at start_mm (a static trial) instead of walking: every joint at 0, the feet
+  /// flat, the pelvis at a constant height; end_mm and stride_s are not used.
+  bool standing = false;
 };
 
 /// The twelve front landmarks, in the order of gaitkin's human marker set.
@@ -105,19 +110,20 @@ class KinectWalkRenderer {
     RenderedKinectFrame f;
     const double t = i / o_.rate;
     const double T = o_.stride_s;
-    const double progress = o_.frames > 1 ? double(i) / (o_.frames - 1) : 0.0;
+    const double progress = o_.frames > 1 && !o_.standing ? double(i) / (o_.frames - 1) : 0.0;
     const double xp = (o_.start_mm - o_.end_mm) * progress;
     const double phase = 2 * kPi * t / T;
-    const double zp = 950 + 10 * std::sin(2 * phase);
+    const double zp = o_.standing ? 950 : 950 + 10 * std::sin(2 * phase);
+    const double gait = o_.standing ? 0.0 : 1.0;  // scales the joint angles
     // Per side (0 right, 1 left): hip, knee, ankle, foot direction in the gait frame.
     struct Leg {
       Eigen::Vector3d hip, knee, ankle, foot_dir, thigh, shank;
     } leg[2];
     for (int s = 0; s < 2; ++s) {
       const double ph = phase + (s ? kPi : 0.0);
-      const double th = rad(10 + 25 * std::sin(ph));
-      const double tk = rad(5 + 27.5 * (1 - std::cos(ph + 0.5)));
-      const double ta = rad(5 * std::sin(ph + 1));
+      const double th = gait * rad(10 + 25 * std::sin(ph));
+      const double tk = gait * rad(5 + 27.5 * (1 - std::cos(ph + 0.5)));
+      const double ta = gait * rad(5 * std::sin(ph + 1));
       const double y = s ? 85.0 : -85.0;
       Leg& L = leg[s];
       L.hip = Eigen::Vector3d(xp, y, zp);
