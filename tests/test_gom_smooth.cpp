@@ -276,6 +276,9 @@ TEST_CASE("impossible smoothing options are errors", "[gom][smooth]") {
   opt.signal_floor = -1.0;
   CHECK_THROWS_AS(gom::smooth_frames(model, m, 100.0, opt), InvalidArgument);
   opt = {};
+  opt.statistics_stride = 0;
+  CHECK_THROWS_WITH(gom::smooth_frames(model, m, 100.0, opt), Catch::Contains("statistics_stride"));
+  opt = {};
   opt.signal_cutoff_hz = 50.0;  // the Nyquist frequency at 100 Hz
   CHECK_THROWS_AS(gom::smooth_frames(model, m, 100.0, opt), InvalidArgument);
 }
@@ -290,6 +293,23 @@ TEST_CASE("on the clean trial the automatic weights do not smooth the truth away
   for (int k = 0; k < model.dof_count(); ++k) {
     CAPTURE(model.coordinate_names()[k]);
     CHECK(test::coordinate_rmse(model, r.trial.q, k, truth, every_frame) < 1e-3);
+  }
+}
+
+TEST_CASE("the weights' frame statistics on every 4th frame match those on every frame",
+          "[gom][smooth][synthetic]") {
+  // SmoothOptions::statistics_stride: the information, leverage and reach are averages over
+  // the trial; sampled, they give the weights of all frames to 2 % here (measured 1.8 %).
+  const gom::Model model = io::read_model_json(kDir + "noisy/model.json");
+  const Trial trial = first_frames(io::read_csv(kDir + "noisy/markers.csv"), 400);
+  gom::SmoothOptions all;
+  all.statistics_stride = 1;
+  const gom::SmoothResult a = gom::smooth_trial(model, trial, all);
+  const gom::SmoothResult b = gom::smooth_trial(model, trial);  // every 4th frame
+  CHECK(b.noise_mm == a.noise_mm);  // from every frame's residuals either way
+  for (int k = 0; k < model.dof_count(); ++k) {
+    CAPTURE(model.coordinate_names()[k], a.weights[k], b.weights[k]);
+    CHECK(b.weights[k] == Approx(a.weights[k]).epsilon(0.03));
   }
 }
 

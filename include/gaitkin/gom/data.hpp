@@ -34,6 +34,9 @@ struct Data {
         sqrt_weight(model.marker_count(), 0.0),
         subtree_observed(model.segment_count(), 0),
         jac_columns(3 * static_cast<std::size_t>(model.dof_count()), 0.0),
+        chain_H(static_cast<std::size_t>(model.dof_count()) * model.dof_count(), 0.0),
+        chain_g(static_cast<std::size_t>(model.dof_count()), 0.0),
+        segment_markers(model.segment_count()),
         H(model.dof_count(), model.dof_count()),
         A(model.dof_count(), model.dof_count()),
         g(model.dof_count()),
@@ -43,8 +46,11 @@ struct Data {
         dof_is_translation(model.dof_count(), 0),
         dof_count(model.dof_count()) {
     for (int k = 0; k < model.dof_count(); ++k) dof_is_translation[k] = model.is_translation(k);
-    for (std::size_t m = 0; m < model.marker_count(); ++m)
+    for (std::size_t m = 0; m < model.marker_count(); ++m) {
       sqrt_weight[m] = std::sqrt(model.markers()[m].weight);
+      segment_markers[static_cast<std::size_t>(model.markers()[m].segment)].push_back(
+          static_cast<int>(m));
+    }
   }
 
   std::vector<SegmentFramed> poses;        ///< lab pose of every segment at the current q
@@ -59,8 +65,10 @@ struct Data {
   std::vector<double> frame_markers;  ///< a frame's markers gathered from a trial (3 per marker)
   std::vector<unsigned char> valid;   ///< 1 where the measured marker is finite
   std::vector<double> sqrt_weight;    ///< sqrt of each marker's weight
-  std::vector<unsigned char> subtree_observed;    ///< segment or a descendant has a marker
-  std::vector<double> jac_columns;                ///< one marker's 3 x chain Jacobian (internal)
+  std::vector<unsigned char> subtree_observed;  ///< segment or a descendant has a marker
+  std::vector<double> jac_columns;              ///< one marker's 3 x chain Jacobian (internal)
+  std::vector<double> chain_H, chain_g;  ///< one segment's J^T W J and J^T W r in chain order
+  std::vector<std::vector<int>> segment_markers;  ///< the markers of each segment
   Eigen::MatrixXd H;                              ///< J^T W J (upper triangle) at q
   Eigen::MatrixXd A;                              ///< H + damping, factorised in place (internal)
   Eigen::VectorXd g;                              ///< gradient J^T W r at q

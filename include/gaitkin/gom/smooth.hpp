@@ -75,6 +75,12 @@ struct SmoothOptions {
   /// to the statistic: a coordinate whose motion the data cannot tell from the noise gets the
   /// weight of this floor (the most smoothing the automatic rule applies).
   double signal_floor = 0.02;
+  /// The frame statistics of the weights (each coordinate's information, the median of its
+  /// diagonal of J^T W J; for automatic weights also each marker's leverage and reach, from
+  /// (J^T W J)^-1) are taken on every `statistics_stride`-th solved frame (>= 1; 1: all). They
+  /// are averages over the trial that change slowly with the pose, and inverting J^T W J on every
+  /// frame took a fifth of the smoother's time (docs/performance.md).
+  std::size_t statistics_stride = 4;
 };
 
 /// What smooth_trial() gives.
@@ -269,6 +275,19 @@ inline int smooth_window(const Model& model, const double* markers, std::size_t 
     solve_factored(sys);
     for (std::size_t i = 0; i < F; ++i)
       for (int k = 0; k < n; ++k) trial[i * n + k] = q[i * n + k] + sys.x[i * n + k];
+    // An undamped step's decrease of the quadratic model, -g.x / 2: when it is below the
+    // tolerance, the step is taken and the window has converged without evaluating C there
+    // (the evaluation would only confirm a change Ceres's criterion already calls converged).
+    if (mu == 0.0) {
+      double gx = 0.0;
+      for (std::size_t i = 0; i < F; ++i)
+        for (int k = 0; k < n; ++k) gx += sys.g[i][k] * sys.x[i * n + k];
+      if (std::isfinite(gx) && -0.5 * gx <= opt.function_tolerance * cost) {
+        std::copy(trial.begin(), trial.end(), q);
+        *converged = true;
+        break;
+      }
+    }
     // The system at the candidate straight away: Gauss-Newton steps are almost always taken.
     const double trial_cost = total_cost(trial.data());
     if (std::isfinite(trial_cost) && trial_cost <= cost) {
@@ -311,6 +330,8 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   if (!(opt.max_gap_s >= 0.0)) throw_expected("SmoothOptions::max_gap_s", ">= 0", opt.max_gap_s);
   if (!(opt.signal_floor >= 0.0) || !std::isfinite(opt.signal_floor))
     throw_expected("SmoothOptions::signal_floor", ">= 0", opt.signal_floor);
+  if (opt.statistics_stride < 1)
+    throw_expected("SmoothOptions::statistics_stride", ">= 1", opt.statistics_stride);
   if (opt.window_frames <= 2 * opt.overlap_frames + 2)
     throw_expected("SmoothOptions::window_frames",
                    "> 2 x overlap_frames + 2 = " + std::to_string(2 * opt.overlap_frames + 2),
@@ -379,15 +400,17 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   const std::size_t M = model.marker_count();
   out.information.assign(un, std::numeric_limits<double>::quiet_NaN());
   std::vector<double> residual(F * stride, std::numeric_limits<double>::quiet_NaN());
-  std::vector<double> leverage(F * M, std::numeric_limits<double>::quiet_NaN());
+  // Per marker, the sum and count of its leverage over the sampled frames where it was valid.
+  std::vector<double> leverage_sum(M, 0.0), leverage_count(M, 0.0);
   Data d(model);
   Eigen::MatrixXd H(n, n), Hinv(n, n);
-  // Loads frame f's solution into d and, when `invert`, Hinv = (J^T W J)^-1; false when not
-  // inverted.
-  auto load = [&](std::size_t f, bool invert) {
+  // Loads frame f's solution into d; on a sampled frame also J^T W J and, when `invert`,
+  // Hinv = (J^T W J)^-1. True when inverted.
+  auto load = [&](std::size_t f, bool sampled, bool invert) {
     set_measured_markers(model, d, markers_lab.data() + f * stride);
     detail::evaluate(model, d, q0.data() + f * un, d.poses.data(), d.dof_axis.data(),
                      d.dof_point.data(), d.marker_lab.data());
+    if (!sampled) return false;
     detail::normal_equations(model, d);
     if (!invert) return false;
     for (int j = 0; j < n; ++j)  // lower triangle of H from d.H's upper
@@ -408,11 +431,14 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
   {
     std::vector<std::vector<double>> diag(un);
     std::vector<double> JH(3 * un);
+    std::size_t solved_frames = 0;
     for (std::size_t f = 0; f < F; ++f) {
       if (!solved(f)) continue;
-      const bool inverted = load(f, automatic);
+      const bool sampled = solved_frames++ % opt.statistics_stride == 0;
+      const bool inverted = load(f, sampled, automatic);
       frames_inverted += inverted ? 1.0 : 0.0;
-      for (std::size_t k = 0; k < un; ++k) diag[k].push_back(d.H(k, k));
+      if (sampled)
+        for (std::size_t k = 0; k < un; ++k) diag[k].push_back(d.H(k, k));
       for (std::size_t m = 0; m < M; ++m) {
         if (!d.valid[m]) continue;
         for (int a = 0; a < 3; ++a)
@@ -436,7 +462,8 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
           const double* c = JH.data() + 3 * chain[i];
           lev += c[0] * J[3 * i] + c[1] * J[3 * i + 1] + c[2] * J[3 * i + 2];
         }
-        leverage[f * M + m] = lev;
+        leverage_sum[m] += lev;
+        leverage_count[m] += 1.0;
         for (std::size_t k = 0; k < un; ++k)
           reach[m * un + k] +=
               JH[3 * k] * JH[3 * k] + JH[3 * k + 1] * JH[3 * k + 1] + JH[3 * k + 2] * JH[3 * k + 2];
@@ -502,10 +529,12 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
         for (std::size_t f = 0; f < F; ++f) x[f] = residual[f * stride + 3 * m + a];
         add_second_differences(acc, present);
       }
+      // Per residual dimension: 3 less the marker's mean leverage, on every frame it has.
+      const double dims_per_frame =
+          leverage_count[m] > 0.0 ? 3.0 - leverage_sum[m] / leverage_count[m] : 0.0;
       double sq = 0.0, dims = 0.0;
       for (std::size_t f = 0; f < F; ++f)
-        if (present[f] && std::isfinite(leverage[f * M + m]))
-          sq += acc[f], dims += 3.0 - leverage[f * M + m];
+        if (present[f]) sq += acc[f], dims += dims_per_frame;
       noise_of_marker[m] = dims > 0.0 ? sq / dims : 0.0;
     }
     std::vector<double> noise(un, 0.0);

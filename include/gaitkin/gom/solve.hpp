@@ -122,24 +122,44 @@ inline const std::vector<int>& marker_jacobian(const Model& model, const Data& d
 }
 
 /// Upper triangle of H = J^T W J and g = J^T W r at the state in d.poses, d.dof_axis, ...
+/// The markers of one segment share its chain of coordinates: their products are summed in
+/// chain order in a small dense block (contiguous, so the compiler vectorises it) that is added
+/// into H once per segment, not once per marker.
 inline void normal_equations(const Model& model, Data& d) {
   d.H.setZero();
   d.g.setZero();
   double* cols = d.jac_columns.data();
-  for (std::size_t m = 0; m < model.marker_count(); ++m) {
-    if (!d.valid[m]) continue;
-    const Eigen::Vector3d r = d.sqrt_weight[m] * (d.marker_lab[m] - d.measured[m]);
-    const std::vector<int>& chain = marker_jacobian(model, d, m, cols);
-    const int n = static_cast<int>(chain.size());
-    for (int a = 0; a < n; ++a)
-      d.g[chain[a]] += Eigen::Map<const Eigen::Vector3d>(cols + 3 * a).dot(r);
-    for (int b = 0; b < n; ++b) {
-      const Eigen::Map<const Eigen::Vector3d> cb(cols + 3 * b);
-      double* Hcol = d.H.data() + static_cast<std::ptrdiff_t>(chain[b]) * d.H.rows();
-      for (int a = 0; a <= b; ++a) {
-        const double* ca = cols + 3 * a;
-        Hcol[chain[a]] += ca[0] * cb[0] + ca[1] * cb[1] + ca[2] * cb[2];
+  double* Hl = d.chain_H.data();
+  double* gl = d.chain_g.data();
+  const Eigen::Index rows = d.H.rows();
+  for (std::size_t s = 0; s < model.segment_count(); ++s) {
+    const std::vector<int>& chain = model.chain_dofs(s);
+    const std::size_t k = chain.size();
+    bool any = false;
+    for (const int mi : d.segment_markers[s]) {
+      const std::size_t m = static_cast<std::size_t>(mi);
+      if (!d.valid[m]) continue;
+      if (!any) {
+        std::fill(Hl, Hl + k * k, 0.0);
+        std::fill(gl, gl + k, 0.0);
+        any = true;
       }
+      const Eigen::Vector3d r = d.sqrt_weight[m] * (d.marker_lab[m] - d.measured[m]);
+      marker_jacobian(model, d, m, cols);
+      for (std::size_t a = 0; a < k; ++a)
+        gl[a] += cols[3 * a] * r.x() + cols[3 * a + 1] * r.y() + cols[3 * a + 2] * r.z();
+      for (std::size_t b = 0; b < k; ++b) {
+        double* row = Hl + b * k;
+        const double xb = cols[3 * b], yb = cols[3 * b + 1], zb = cols[3 * b + 2];
+        for (std::size_t a = 0; a <= b; ++a)
+          row[a] += cols[3 * a] * xb + cols[3 * a + 1] * yb + cols[3 * a + 2] * zb;
+      }
+    }
+    if (!any) continue;
+    for (std::size_t b = 0; b < k; ++b) {
+      double* Hcol = d.H.data() + static_cast<std::ptrdiff_t>(chain[b]) * rows;
+      for (std::size_t a = 0; a <= b; ++a) Hcol[chain[a]] += Hl[b * k + a];
+      d.g[chain[b]] += gl[b];
     }
   }
 }
