@@ -26,13 +26,16 @@ add_executable(kinect_tracking_sweep kinect_tracking_sweep.cpp)
 target_link_libraries(kinect_tracking_sweep PRIVATE gaitkin::core)
 gaitkin_project_options(kinect_tracking_sweep)
 
-# Accuracy, not speed: the smoother's tables in docs/gom.md ("Smoothing"), against the
-# synthetic truth (about 20 s).
+# Accuracy programs, not speed: they print docs/gom.md's tables from the synthetic truth. The
+# smoother's tables ("Smoothing", about 20 s) and the smoother against a Rauch-Tung-Striebel
+# smoother on an extended Kalman filter ("Against a Kalman smoother", about a minute).
 if(GAITKIN_HAVE_CERES)
-  add_executable(gom_smooth_accuracy gom_smooth_accuracy.cpp)
-  target_link_libraries(gom_smooth_accuracy PRIVATE gaitkin::gom gaitkin::io)
-  target_include_directories(gom_smooth_accuracy PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  target_compile_definitions(gom_smooth_accuracy
-                             PRIVATE GAITKIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-  gaitkin_project_options(gom_smooth_accuracy)
+  foreach(_program gom_smooth_accuracy gom_rts_comparison)
+    add_executable(${_program} ${_program}.cpp)
+    target_link_libraries(${_program} PRIVATE gaitkin::gom gaitkin::io)
+    target_include_directories(${_program} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+    target_compile_definitions(${_program}
+                               PRIVATE GAITKIN_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+    gaitkin_project_options(${_program})
+  endforeach()
 endif()
