@@ -289,8 +289,9 @@ CLI::Option* add_fill_gaps(CLI::App* app, long& into, const std::string& group) 
 
 const std::vector<PipelineKey>& pipeline_keys() {
   static const std::vector<PipelineKey> keys = {
-      {"filter", "cutoff"}, {"filter", "order"}, {"gaps", "fill-gaps"}, {"model", "method"},
-      {"model", "knee"},    {"model", "ankle"},  {"model", "no-heel"},  {"lab", "up"},
+      {"filter", "cutoff"}, {"filter", "order"}, {"gaps", "fill-gaps"},
+      {"model", "method"},  {"model", "knee"},   {"model", "ankle"},
+      {"model", "no-heel"}, {"model", "smooth"}, {"lab", "up"},
   };
   return keys;
 }
@@ -362,7 +363,9 @@ void apply_pipeline_file(CLI::App& app, const std::string& path, std::set<std::s
     CLI::Option* op = app.get_option(option);
     if (!op->empty()) continue;  // the command line wins
     const std::string& value = item.inputs.front();
-    if (op->get_expected_min() == 0) {  // a flag: true or false
+    if (op->get_expected_min() == 0 && op->get_expected_max() > 0) {  // an optional value
+      if (value == "false") continue;                                 // as if not given
+    } else if (op->get_expected_min() == 0) {                         // a flag: true or false
       if (value != "true" && value != "false")
         throw CLI::ConfigError(where + "'" + item.name + "' in [" + section +
                                "]: expected true or false, got '" + value + "'");
@@ -386,7 +389,7 @@ CLI::Option* add_pipeline_config(CLI::App* app, std::set<std::string>& from_file
             apply_pipeline_file(*app, path, from_file);
           },
           "pipeline settings from an INI file: [filter] cutoff, order; [gaps] fill-gaps;\n"
-          "[model] method, knee, ankle, no-heel (docs/cli.md); the command line wins")
+          "[model] method, knee, ankle, no-heel, smooth (docs/cli.md); the command line wins")
       ->type_name("pipeline.ini")
       ->check(existing_file())
       ->configurable(false);

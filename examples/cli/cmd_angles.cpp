@@ -218,6 +218,12 @@ int run_angles(AnglesOptions a) {
   // A knee other than ball takes the ball ankle unless --ankle says otherwise (the universal
   // ankle needs a ball knee).
   if (a.knee != "ball" && !a.has("--ankle")) a.ankle = "ball";
+  // `smooth` from --config goes with --method gom only; for another method it is not used (a
+  // [model] key the method does not take), given on the command line it is refused below.
+  if (a.method != "gom" && !a.given.count("--smooth") && a.from_file.count("--smooth")) {
+    a.smooth.clear();
+    a.from_file.erase("--smooth");
+  }
   const bool gom = a.method == "gom" || a.method == "segment";
   if (gom && a.kinetics)
     throw UsageError("--kinetics goes with --method pig (Plug-in-Gait's own kinematics)");

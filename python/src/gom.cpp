@@ -17,6 +17,7 @@
 #include "bindings.hpp"
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
+#include "gaitkin/gom/smooth.hpp"
 #include "gaitkin/io/model_json.hpp"
 #include "gaitkin/pig.hpp"
 
@@ -154,6 +155,30 @@ std::vector<double> initial_of(py::object initial, const gom::Model& model,
   return std::vector<double>(a.data(), a.data() + a.size());
 }
 
+// The Plug-in-Gait model's solve start (its cold start from the Plug-in-Gait frames unless
+// `initial` is given, or the Segment method needs none).
+std::vector<double> pig_initial(const PyPigGomModel& p, py::object initial,
+                                const gaitkin::Trial& trial, gom::Method method) {
+  std::vector<double> q0 = initial_of(initial, p.model.model, trial);
+  if (initial.is_none() && method != gom::Method::Segment)
+    q0 = gom::pig_gom_initial_q(p.model, trial, p.prefix);
+  return q0;
+}
+
+// d["plugin_gait"]: the Plug-in-Gait-named outputs of a solved trial, in the trial's
+// progression frame.
+void add_pig_outputs(py::dict& d, const PyPigGomModel& p, const gom::TrialResult& r,
+                     const gaitkin::Trial& trial) {
+  gaitkin::LabVerticalOptions vertical;
+  vertical.prefix = p.prefix;
+  const gaitkin::PigProgression prog =
+      gaitkin::pig_progression(trial, gaitkin::pig_find_markers(trial, p.prefix), 800.0, vertical);
+  py::dict angles = table_to_dict(gom::pig_gom_table(p.model, r, trial, prog.R_lab_progression));
+  angles.attr("pop")("frame");
+  angles.attr("pop")("time");
+  d["plugin_gait"] = angles;
+}
+
 }  // namespace
 
 void bind_gom(py::module_& m) {
@@ -244,20 +269,10 @@ void bind_gom(py::module_& m) {
         gom::BatchOptions opt = batch_options(method, threads, chunk_frames, max_iterations);
         if (py::isinstance<PyPigGomModel>(model)) {
           const PyPigGomModel& p = model.cast<const PyPigGomModel&>();
-          std::vector<double> q0 = initial_of(initial, p.model.model, t.trial);
-          if (initial.is_none() && opt.method != gom::Method::Segment)
-            q0 = gom::pig_gom_initial_q(p.model, t.trial, p.prefix);
-          gaitkin::LabVerticalOptions vertical;
-          vertical.prefix = p.prefix;
-          const gaitkin::PigProgression prog = gaitkin::pig_progression(
-              t.trial, gaitkin::pig_find_markers(t.trial, p.prefix), 800.0, vertical);
+          const std::vector<double> q0 = pig_initial(p, initial, t.trial, opt.method);
           const gom::TrialResult r = solve_released(p.model.model, t.trial, opt, q0, progress);
           py::dict d = result_dict(p.model.model, r, t.trial);
-          py::dict angles =
-              table_to_dict(gom::pig_gom_table(p.model, r, t.trial, prog.R_lab_progression));
-          angles.attr("pop")("frame");
-          angles.attr("pop")("time");
-          d["plugin_gait"] = angles;
+          add_pig_outputs(d, p, r, t.trial);
           return d;
         }
         const gom::Model& g = model.cast<const gom::Model&>();
@@ -272,6 +287,59 @@ void bind_gom(py::module_& m) {
       "frame cost, rms_mm, iterations, markers_used, status, and marker_residuals_mm; for a "
       "PluginGaitModel also 'plugin_gait', its outputs by Vicon's names. The GIL is released; "
       "Ctrl-C stops the solve (KeyboardInterrupt) after the chunk running on the calling thread");
+
+  m.def(
+      "smooth",
+      [](py::object model, const PyTrial& t, py::object weight, int threads, double max_gap_s,
+         py::object initial) {
+        gom::SmoothOptions opt;
+        opt.frame.threads = threads;
+        opt.max_gap_s = max_gap_s;
+        if (py::isinstance<py::str>(weight)) {
+          if (weight.cast<std::string>() != "auto")
+            throw gaitkin::InvalidArgument(
+                "weight: expected 'auto', a number >= 0 or one per "
+                "coordinate, got '" +
+                weight.cast<std::string>() + "'");
+        } else if (py::isinstance<py::float_>(weight) || py::isinstance<py::int_>(weight)) {
+          opt.weight = weight.cast<double>();
+        } else {
+          opt.weights = as_std_vector(weight, "weight");
+        }
+        const bool pig = py::isinstance<PyPigGomModel>(model);
+        const PyPigGomModel* p = pig ? &model.cast<const PyPigGomModel&>() : nullptr;
+        const gom::Model& g = pig ? p->model.model : model.cast<const gom::Model&>();
+        const std::vector<double> q0 =
+            pig ? pig_initial(*p, initial, t.trial, gom::Method::Analytic)
+                : initial_of(initial, g, t.trial);
+        std::optional<gom::SmoothResult> r;
+        {
+          py::gil_scoped_release release;
+          r = gom::smooth_trial(g, t.trial, opt, q0);
+        }
+        py::dict d = result_dict(g, r->trial, t.trial);
+        if (pig) add_pig_outputs(d, *p, r->trial, t.trial);
+        d["per_frame_coordinates"] = py::array_t<double>(
+            {r->per_frame.frame_count, r->per_frame.dof_count}, r->per_frame.q.data());
+        d["weights"] = py::array_t<double>(r->weights.size(), r->weights.data());
+        d["lambda"] = py::array_t<double>(r->lambda.size(), r->lambda.data());
+        d["noise_mm"] = r->noise_mm;
+        d["piece"] = py::array_t<int>(r->piece.size(), r->piece.data());
+        py::array_t<bool> bridged(r->bridged.size());
+        for (std::size_t f = 0; f < r->bridged.size(); ++f) bridged.mutable_at(f) = r->bridged[f];
+        d["bridged"] = bridged;
+        d["piece_count"] = r->piece_count;
+        return d;
+      },
+      py::arg("model"), py::arg("trial"), py::arg("weight") = "auto", py::arg("threads") = 1,
+      py::arg("max_gap_s") = 0.5, py::arg("initial") = py::none(),
+      "smooths a trial (gom/smooth.hpp, docs/gom.md 'Smoothing'): all frames estimated together "
+      "with a penalty on each coordinate's second differences. weight: 'auto' (from the data), "
+      "one number, or one per coordinate. The dict of solve() at the smoothed solution, plus "
+      "per_frame_coordinates (the per-frame solve it started from), weights, lambda, noise_mm "
+      "(the noise model's marker noise), piece (per frame, -1 outside every piece: NaN), "
+      "bridged (frames estimated from their neighbours) and piece_count. The GIL is released; "
+      "Ctrl-C is honoured when it returns");
 }
 
 }  // namespace gaitkin_python

@@ -205,3 +205,43 @@ def test_the_reports_marker_residuals_are_the_solves(vicon, cli, tmp_path, movem
         assert f"{name} {rms:.1f}; " in cell, (name, rms)
         checked += 1
     assert checked == 16
+
+
+def test_smooth_equals_the_command_line_and_reports_its_weights(data, cli, tmp_path):
+    # gom.smooth: the smoother of `gaitkin angles --method gom --smooth` (same library call),
+    # on the shared noisy trial; the smoothed angles are nearer the truth than per frame.
+    d = data / "synthetic" / "noisy"
+    trial = gaitkin.read_trial(str(d / "markers.csv"))
+    model = gom.read_model(str(d / "model.json"))
+    out = tmp_path / "smoothed.csv"
+    subprocess.run([cli, "angles", str(d / "markers.csv"), "--method", "gom", "--model",
+                    str(d / "model.json"), "--smooth", "--out", str(out)], check=True,
+                   capture_output=True)
+    cpp = read_csv(out)
+    r = gom.smooth(model, trial)
+    assert r["coordinates"].shape == r["per_frame_coordinates"].shape == (trial.frame_count, 18)
+    assert r["weights"].shape == r["lambda"].shape == (18,) and (r["weights"] > 0).all()
+    assert 1.5 < r["noise_mm"] < 2.5  # the generator put 2 mm (docs/gom.md)
+    assert r["piece_count"] == 1 and (r["piece"] == 0).all() and not r["bridged"].any()
+    truth = read_csv(d / "truth.csv")
+    sq_smooth = sq_frame = 0.0
+    for k, name in enumerate(r["coordinate_names"]):
+        scale = 1.0 if r["is_translation"][k] else 180.0 / np.pi
+        # The command writes the same values, in degrees and mm, to 1e-10 of their size.
+        np.testing.assert_allclose(r["coordinates"][:, k] * scale, cpp[name], rtol=1e-10,
+                                   atol=1e-9, err_msg=name)
+        if not r["is_translation"][k]:
+            sq_smooth += np.mean((r["coordinates"][:, k] * scale - truth[name]) ** 2)
+            sq_frame += np.mean((r["per_frame_coordinates"][:, k] * scale - truth[name]) ** 2)
+    assert np.sqrt(sq_smooth) < 0.8 * np.sqrt(sq_frame)
+    # One weight, a weight per coordinate, and the errors.
+    one = gom.smooth(model, trial, weight=100.0)
+    assert (one["weights"] == 100.0).all()
+    per = gom.smooth(model, trial, weight=list(one["weights"]))
+    assert np.array_equal(per["coordinates"], one["coordinates"])
+    with pytest.raises(ValueError, match="auto"):
+        gom.smooth(model, trial, weight="often")
+    with pytest.raises(ValueError):
+        gom.smooth(model, trial, weight=-1.0)
+    with pytest.raises(ValueError):
+        gom.smooth(model, trial, weight=[1.0, 2.0])

@@ -77,6 +77,7 @@ check "--method segment runs on a user model" '[ $rc -eq 0 ] && [ "$(head -1 seg
 # --smooth: the whole trial at once (gom/smooth.hpp), on the shared noisy trial.
 n="$data/synthetic/noisy"
 "$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --out pf.csv 2>/dev/null
+"$gk" angles "$n/markers.csv" --method segment --model "$n/model.json" --out seg_q_noisy.csv 2>/dev/null
 "$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth --out sm.csv 2>err.txt; rc=$?
 check "--smooth (automatic weights) runs and writes the model's coordinates" '[ $rc -eq 0 ] && [ $(wc -l < sm.csv) -eq 1001 ] && [ "$(head -1 sm.csv)" = "$(head -1 pf.csv)" ]'
 check "--smooth reports the noise model, the weights and the pieces" 'grep -Eq "^smooth: automatic weights \(marker noise [0-9.]+ mm\): pelvis_tx " err.txt && grep -q "^smooth: 1 piece, 0 frames bridged" err.txt'
@@ -107,6 +108,19 @@ pooled() { "$gk" agree "$n/truth.csv" "$1" --format csv 2>/dev/null | awk -F, 'N
 check "--smooth lowers the joint-angle RMSE against the truth" '[ -n "$(pooled sm.csv)" ] && awk -v a="$(pooled sm.csv)" -v b="$(pooled pf.csv)" "BEGIN { exit !(a < 0.8 * b) }"'
 "$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth 100 --out sm100.csv 2>err.txt; rc=$?
 check "--smooth WEIGHT uses the weight given" '[ $rc -eq 0 ] && grep -q "^smooth: given weights: pelvis_tx 100 " err.txt'
+# [model] smooth in --config: auto, a weight, false; a bad value is the option's usage error.
+printf '[model]\nmethod = gom\nsmooth = auto\n' > smooth_auto.ini
+printf '[model]\nmethod = gom\nsmooth = 100\n' > smooth_100.ini
+printf '[model]\nmethod = gom\nsmooth = false\n' > smooth_off.ini
+printf '[model]\nmethod = gom\nsmooth = often\n' > smooth_bad.ini
+"$gk" angles "$n/markers.csv" --model "$n/model.json" --config smooth_auto.ini --out cfg_sm.csv 2>/dev/null
+"$gk" angles "$n/markers.csv" --model "$n/model.json" --config smooth_100.ini --out cfg_sm100.csv 2>/dev/null
+"$gk" angles "$n/markers.csv" --model "$n/model.json" --config smooth_off.ini --out cfg_pf.csv 2>/dev/null
+check "smooth = auto, 100 and false in --config equal --smooth, --smooth 100 and no --smooth" 'cmp -s cfg_sm.csv sm.csv && cmp -s cfg_sm100.csv sm100.csv && cmp -s cfg_pf.csv pf.csv'
+"$gk" angles "$n/markers.csv" --model "$n/model.json" --config smooth_bad.ini --out bad.csv 2>err.txt; rc=$?
+check "smooth = often in --config is a usage error" '[ $rc -eq 2 ] && grep -q "auto or a weight" err.txt && [ ! -e bad.csv ]'
+"$gk" angles "$n/markers.csv" --model "$n/model.json" --config smooth_auto.ini --method segment --out seg_cfg.csv 2>err.txt; rc=$?
+check "smooth from --config is not used by --method segment (a key the method does not take)" '[ $rc -eq 0 ] && cmp -s seg_cfg.csv seg_q_noisy.csv'
 "$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth -1 --out bad.csv 2>err.txt; rc=$?
 check "--smooth -1 is a usage error" '[ $rc -eq 2 ] && grep -q "auto or a weight" err.txt && [ ! -e bad.csv ]'
 "$gk" angles "$n/markers.csv" --method gom --model "$n/model.json" --smooth often --out bad.csv 2>err.txt; rc=$?

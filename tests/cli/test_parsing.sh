@@ -97,6 +97,9 @@ check "a flag from the file takes effect (no-heel with segment is refused)" 'usa
 printf '[model]\nknee = hinge\n' > knee.ini
 "$gk" angles "$mv" --config knee.ini -o knee.csv 2>/dev/null; rc=$?
 check "a gom key in the file does not stop --method pig (it does not apply)" '[ $rc -eq 0 ] && cmp -s knee.csv raw.csv'
+printf '[model]\nsmooth = auto\n' > smooth.ini
+"$gk" angles "$mv" --config smooth.ini -o smooth.csv 2>/dev/null; rc=$?
+check "smooth in the file does not stop --method pig (it does not apply)" '[ $rc -eq 0 ] && cmp -s smooth.csv raw.csv'
 printf '[filter]\ncutoff = 6\nwindow = hann\n' > unknown.ini
 check "an unknown key is a usage error naming it" 'usage "$gk" angles "$mv" --config unknown.ini -o u.csv && grep -q "unknown key .window. in \[filter\]" err.txt && [ ! -e u.csv ]'
 printf '[smoothing]\ncutoff = 6\n' > section.ini
