@@ -23,10 +23,7 @@
 
 namespace {
 
-struct Figures {
-  int visible = 0, tracked = 0, swaps = 0, wrong = 0, occluded = 0, occluded_nan = 0;
-  double err_sum = 0, err_max = 0;
-};
+using Figures = gaitkin::KinectTrackingScore;
 
 Figures run(double error_mm, unsigned seed, int frames) {
   gaitkin::KinectWalkOptions o;
@@ -46,26 +43,7 @@ Figures run(double error_mm, unsigned seed, int frames) {
     for (std::size_t l = 0; l < out.size(); ++l) {
       std::size_t k = 0;
       while (set.landmarks[l].name != gaitkin::kKinectWalkLandmarks[k]) ++k;
-      if (!f.visible[k]) {
-        ++g.occluded;
-        g.occluded_nan += !out[l].seen;
-        continue;
-      }
-      ++g.visible;
-      if (!out[l].seen) continue;
-      const double e = (out[l].p_cam - f.landmark[k]).norm();
-      for (std::size_t j = 0; j < f.landmark.size(); ++j)
-        if (j != k && (out[l].p_cam - f.landmark[j]).norm() < e) {
-          ++g.swaps;
-          break;
-        }
-      if (e > 25.0) {
-        ++g.wrong;
-        continue;
-      }
-      ++g.tracked;
-      g.err_sum += e;
-      g.err_max = std::max(g.err_max, e);
+      g.add(f, k, out[l].seen, out[l].p_cam);
     }
   }
   return g;
@@ -114,15 +92,15 @@ int main(int argc, char** argv) {
     int swaps = 0, failed = 0;
     for (int s = 1; s <= seeds; ++s) {
       const Figures g = run(err, static_cast<unsigned>(s), frames);
-      const double rate = 100.0 * g.tracked / g.visible;
-      const double mean = g.tracked ? g.err_sum / g.tracked : 0.0;
-      std::printf("%g,%d,%.1f,%.2f,%.2f,%d,%d,%d/%d\n", err, s, rate, mean, g.err_max, g.swaps,
-                  g.wrong, g.occluded_nan, g.occluded);
-      const bool pass = rate >= 95.0 && g.swaps == 0 && mean <= 3.0 && g.occluded_nan == g.occluded;
+      const double rate = 100.0 * g.rate();
+      const double mean = g.tracked ? g.mean_mm() : 0.0;
+      std::printf("%g,%d,%.1f,%.2f,%.2f,%d,%d,%d/%d\n", err, s, rate, mean, g.err_max_mm, g.swaps,
+                  g.beyond, g.occluded_nan, g.occluded);
+      const bool pass = g.meets_acceptance();
       failed += !pass;
       lo = std::min(lo, rate);
       mean_hi = std::max(mean_hi, mean);
-      max_hi = std::max(max_hi, g.err_max);
+      max_hi = std::max(max_hi, g.err_max_mm);
       swaps += g.swaps;
     }
     all_pass = all_pass && failed == 0;

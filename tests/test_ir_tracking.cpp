@@ -44,47 +44,16 @@ constexpr int kFrames = 30;
 constexpr int kEndToEndFrames = 30;
 
 // Figures of one tracking run against the renderer's truth.
-struct Figures {
-  int visible = 0, tracked = 0, false_positive = 0, swaps = 0, occluded_nan = 0, occluded = 0;
-  double err_sum = 0, err_max = 0;
-  double rate() const { return visible ? double(tracked) / visible : 0; }
-  double mean() const { return tracked ? err_sum / tracked : NAN; }
-
-  /// Scores one landmark `k` of one frame: `seen` and its position `p` against the frame's
-  /// truth. A swap: closer to another landmark's truth than to its own; beyond 25 mm of its
-  /// own truth a position is a false positive.
-  void add(const gaitkin::RenderedKinectFrame& truth, int k, bool seen, const Eigen::Vector3d& p) {
-    if (!truth.visible[k]) {
-      ++occluded;
-      if (!seen) ++occluded_nan;
-      return;
-    }
-    ++visible;
-    if (!seen) return;
-    const double e = (p - truth.landmark[k]).norm();
-    for (int j = 0; j < 12; ++j)
-      if (j != k && (p - truth.landmark[j]).norm() < e) {
-        ++swaps;
-        break;
-      }
-    if (e > 25.0) {
-      ++false_positive;
-      return;
-    }
-    ++tracked;
-    err_sum += e;
-    err_max = std::max(err_max, e);
-  }
-};
+using Figures = gaitkin::KinectTrackingScore;
 
 // The issue's acceptance for one tracking run: at least 95 % of the visible landmark-frames
 // tracked, mean 3-D error within 3 mm, no label swap, no estimate beyond 25 mm of its truth,
 // and NaN in each of the `occluded` occluded landmark-frames.
 void check_acceptance(const Figures& g, int occluded) {
   CHECK(g.rate() >= 0.95);
-  CHECK(g.mean() <= 3.0);
+  CHECK(g.mean_mm() <= 3.0);
   CHECK(g.swaps == 0);
-  CHECK(g.false_positive == 0);
+  CHECK(g.beyond == 0);
   CHECK(g.occluded == occluded);
   CHECK(g.occluded_nan == occluded);
 }
@@ -112,7 +81,7 @@ Figures run(const gaitkin::MarkerSet& set, gaitkin::TrackerOptions opt,
       for (int j = 0; j < 12; ++j)
         if (set.landmarks[l].name == gaitkin::kKinectWalkLandmarks[j]) k = j;
       REQUIRE(k >= 0);
-      fig.add(f, k, out[l].seen, out[l].p_cam);
+      fig.add(f, static_cast<std::size_t>(k), out[l].seen, out[l].p_cam);
     }
   }
   return fig;
@@ -415,28 +384,28 @@ TEST_CASE("tracking a synthetic walk: gaitkin's default against the thesis's met
   ro.occl_to = 11;
   const auto walk = render_walk(ro, kFrames);
   const Figures g = run(gaitkin::gaitkin_human_marker_set(), {}, walk);
-  INFO("gaitkin: tracked " << g.tracked << "/" << g.visible << ", mean " << g.mean() << " mm, max "
-                           << g.err_max << " mm, swaps " << g.swaps << ", wrong "
-                           << g.false_positive);
+  INFO("gaitkin: tracked " << g.tracked << "/" << g.visible << ", mean " << g.mean_mm()
+                           << " mm, max " << g.err_max_mm << " mm, swaps " << g.swaps << ", wrong "
+                           << g.beyond);
   check_acceptance(g, 3);
   // The thesis's method on the same frames: its opening erases 2-3 px markers and its
   // joint-centred pixel domains miss lateral landmarks; it tracks clearly less.
   const Figures t =
       run(gaitkin::thesis_human_marker_set(), gaitkin::TrackerOptions::thesis(), walk);
-  INFO("thesis: tracked " << t.tracked << "/" << t.visible << ", mean " << t.mean() << " mm");
+  INFO("thesis: tracked " << t.tracked << "/" << t.visible << ", mean " << t.mean_mm() << " mm");
   CHECK(t.rate() < g.rate());
   // The thesis's Eq. 3.2 instead of the exact inverse costs millimetres on the same detections.
   gaitkin::TrackerOptions eq32;
   eq32.undistortion = gaitkin::Undistortion::ThesisEq32;
   const Figures e = run(gaitkin::gaitkin_human_marker_set(), eq32, walk);
-  INFO("Eq. 3.2: tracked " << e.tracked << "/" << e.visible << ", mean " << e.mean() << " mm");
-  CHECK(e.mean() > g.mean() + 3.0);
+  INFO("Eq. 3.2: tracked " << e.tracked << "/" << e.visible << ", mean " << e.mean_mm() << " mm");
+  CHECK(e.mean_mm() > g.mean_mm() + 3.0);
   // Whole-image search finds the same landmarks.
   gaitkin::TrackerOptions whole;
   whole.search = gaitkin::SearchMode::WholeImage;
   const Figures w = run(gaitkin::gaitkin_human_marker_set(), whole, walk);
   CHECK(w.tracked == g.tracked);
-  CHECK(w.mean() == Approx(g.mean()).epsilon(1e-9));
+  CHECK(w.mean_mm() == Approx(g.mean_mm()).epsilon(1e-9));
 }
 
 #ifndef GAITKIN_SANITIZE_BUILD
@@ -465,7 +434,7 @@ TEST_CASE("larger skeleton errors: the toe never takes the ankle's markers", "[i
     const auto walk = render_walk(ro, ro.frames);
     const Figures g = run(gaitkin::gaitkin_human_marker_set(), {}, walk);
     INFO(c.error_mm << " mm, seed " << c.seed << ": tracked " << g.tracked << "/" << g.visible
-                    << ", mean " << g.mean() << " mm, swaps " << g.swaps);
+                    << ", mean " << g.mean_mm() << " mm, swaps " << g.swaps);
     check_acceptance(g, 3);
     // The order follows the walking direction: told wrongly that the subject walks away,
     // the tracker must put each toe behind its ankle, and the two swap labels (which is why
@@ -524,10 +493,10 @@ TEST_CASE("gaitkin kinect end to end: a recording on disk, through the command l
   for (std::size_t f = 0; f < truth.size(); ++f)
     for (int k = 0; k < 12; ++k) {
       const Eigen::Vector3d p = trial.point(f, trial.index_of(gaitkin::kKinectWalkLandmarks[k]));
-      fig.add(truth[f], k, p.allFinite(), p);
+      fig.add(truth[f], static_cast<std::size_t>(k), p.allFinite(), p);
     }
-  INFO("end to end: tracked " << fig.tracked << "/" << fig.visible << ", mean " << fig.mean()
-                              << " mm, max " << fig.err_max << " mm");
+  INFO("end to end: tracked " << fig.tracked << "/" << fig.visible << ", mean " << fig.mean_mm()
+                              << " mm, max " << fig.err_max_mm << " mm");
   check_acceptance(fig, 3);
   // SACR: D behind and above SpineBase, in every frame with a SpineBase.
   const std::size_t sacr = trial.index_of("SACR");
@@ -554,7 +523,7 @@ TEST_CASE("one marker of a pair hidden: the landmark is NaN, never a guess", "[i
   INFO("tracked " << g.tracked << "/" << g.visible << ", occluded " << g.occluded);
   CHECK(g.occluded == ro.occl_to - ro.occl_from);
   CHECK(g.occluded_nan == g.occluded);
-  CHECK(g.false_positive == 0);
+  CHECK(g.beyond == 0);
   CHECK(g.swaps == 0);
   CHECK(g.rate() >= 0.95);
 }

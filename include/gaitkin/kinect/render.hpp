@@ -359,6 +359,54 @@ inline Trial kinect_walk_truth(const std::vector<RenderedKinectFrame>& frames, d
   return t;
 }
 
+/// A tracking run scored against the renderer's truth, landmark-frame by landmark-frame: the
+/// figures of docs/kinect.md and the acceptance of issue 20.
+struct KinectTrackingScore {
+  int visible = 0;          ///< landmark-frames visible in the rendering
+  int tracked = 0;          ///< of those, estimated within 25 mm of their truth
+  int beyond = 0;           ///< estimated beyond 25 mm of their truth (false positives)
+  int swaps = 0;            ///< estimated nearer another landmark's truth than their own
+  int occluded = 0;         ///< landmark-frames hidden in the rendering
+  int occluded_nan = 0;     ///< of those, left NaN (not seen) by the tracker
+  double err_sum_mm = 0.0;  ///< 3-D error summed over the tracked ones
+  double err_max_mm = 0.0;  ///< and its largest value
+  /// Tracked of the visible ones (0 without a visible one).
+  double rate() const { return visible ? double(tracked) / visible : 0.0; }
+  /// Mean 3-D error of the tracked ones (mm; NaN without one).
+  double mean_mm() const {
+    return tracked ? err_sum_mm / tracked : std::numeric_limits<double>::quiet_NaN();
+  }
+  /// Scores landmark `k` (kKinectWalkLandmarks order) of one frame: `seen`, at `p` (camera
+  /// frame, mm), against the frame's truth.
+  void add(const RenderedKinectFrame& truth, std::size_t k, bool seen, const Eigen::Vector3d& p) {
+    if (!truth.visible[k]) {
+      ++occluded;
+      occluded_nan += !seen;
+      return;
+    }
+    ++visible;
+    if (!seen) return;
+    const double e = (p - truth.landmark[k]).norm();
+    for (std::size_t j = 0; j < truth.landmark.size(); ++j)
+      if (j != k && (p - truth.landmark[j]).norm() < e) {
+        ++swaps;
+        break;
+      }
+    if (e > 25.0) {
+      ++beyond;
+      return;
+    }
+    ++tracked;
+    err_sum_mm += e;
+    err_max_mm = std::max(err_max_mm, e);
+  }
+  /// Issue 20's acceptance: at least 95 % tracked, mean error within 3 mm, no swap, NaN in
+  /// every occluded landmark-frame.
+  bool meets_acceptance() const {
+    return rate() >= 0.95 && mean_mm() <= 3.0 && swaps == 0 && occluded_nan == occluded;
+  }
+};
+
 /// The rendered subject's Plug-in-Gait measurements (mm): leg length 910 (ASIS 1040 mm above
 /// the floor at mid-stance, malleolus 130), inter-ASIS 240, knee width 110 and ankle width 70
 /// (the KNE and ANK landmarks sit 55 and 35 mm lateral of the joint centres), marker diameter
