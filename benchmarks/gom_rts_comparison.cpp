@@ -84,8 +84,7 @@ std::vector<double> kalman_smooth(const gom::Model& model, const std::vector<dou
   Mat P = Mat::Zero(N, N);
   for (int k = 0; k < n; ++k) {  // a vague start: 10 mm or 0.1 rad, 1 m/s or 10 rad/s, ...
     const double s = model.is_translation(k) ? 10.0 : 0.1;
-    for (int i = 0; i < o.order; ++i)
-      P(i * n + k, i * n + k) = std::pow(s * 100.0, 2.0 * i) * s * s;
+    for (int i = 0; i < o.order; ++i) P(i * n + k, i * n + k) = std::pow(100.0, 2.0 * i) * s * s;
   }
   gom::Data d(model);
   const double inv_s2 = 1.0 / (o.sigma * o.sigma);

@@ -47,15 +47,6 @@ struct AnglesOptions {
   }
 };
 
-/// What the executable and the gom module must agree on before one calls the other.
-inline std::string gom_module_abi() {
-  char buf[128];
-  std::snprintf(buf, sizeof buf, "gaitkin %s options %zu trial %zu string %zu table %zu",
-                version_string(), sizeof(AnglesOptions), sizeof(Trial), sizeof(std::string),
-                sizeof(Table));
-  return buf;
-}
-
 /// The gom module's entry point, `gaitkin_cli_gom_run`: 0 on success, else 1 (an error) or 2
 /// (a usage error) with the message in *error; it never throws.
 using GomModuleRun = int (*)(const AnglesOptions* options, const Trial* trial,
@@ -70,9 +61,21 @@ struct GomPigAngles {
   Table table;
   std::vector<std::pair<std::string, double>> marker_rms_mm;
   std::size_t unsolved_frames = 0;
+  /// With AnglesOptions::smooth: how it was smoothed (one line, for the report); else empty.
+  std::string smoothing;
 };
 /// The gom module's `gaitkin_cli_gom_pig`: fills *out; 0, 1 or 2 as GomModuleRun.
 using GomModulePig = int (*)(const AnglesOptions* options, const Trial* trial, GomPigAngles* out,
                              std::string* error);
+
+/// What the executable and the gom module must agree on before one calls the other.
+inline std::string gom_module_abi() {
+  char buf[128];
+  std::snprintf(buf, sizeof buf,
+                "gaitkin %s options %zu trial %zu string %zu table %zu gom-pig %zu",
+                version_string(), sizeof(AnglesOptions), sizeof(Trial), sizeof(std::string),
+                sizeof(Table), sizeof(GomPigAngles));
+  return buf;
+}
 
 }  // namespace gaitkin::cli

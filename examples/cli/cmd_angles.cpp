@@ -171,12 +171,7 @@ void check_gom_options(const AnglesOptions& a) {
   if (a.has("--smooth")) {
     if (a.method != "gom")
       throw UsageError("--smooth goes with --method gom (the smoother solves the joints' chain)");
-    if (a.smooth != "auto") {
-      char* end = nullptr;
-      const double w = std::strtod(a.smooth.c_str(), &end);
-      if (a.smooth.empty() || *end != '\0' || !std::isfinite(w) || w < 0)
-        throw UsageError("--smooth: expected auto or a weight >= 0, got '" + a.smooth + "'");
-    }
+    check_smooth_value(a.smooth);
   }
   refuse_given(a, {"--walking"}, "goes with --kinect-skeleton");
   const bool user_model = !a.model.empty();

@@ -102,6 +102,22 @@ void report_smoothing(const gom::Model& model, const gom::SmoothResult& s, bool 
                outside, outside == 1 ? "" : "s");
 }
 
+// The whole trial: solved frame by frame, or smoothed as AnglesOptions::smooth says (auto or a
+// weight, checked by the executable). `smooth` (optional) receives what the smoother found.
+gom::TrialResult solve_or_smooth(const gom::Model& model, const Trial& trial,
+                                 const gom::BatchOptions& opt, const std::vector<double>& initial_q,
+                                 const AnglesOptions& a, gom::SmoothResult* smooth = nullptr) {
+  if (a.smooth.empty()) return gom::solve_trial(model, trial, opt, initial_q);
+  gom::SmoothOptions so;
+  so.frame = opt;
+  so.frame.progress = nullptr;  // the bar would end at the per-frame solve
+  if (a.smooth != "auto") so.weight = std::stod(a.smooth);
+  gom::SmoothResult s = gom::smooth_trial(model, trial, so, initial_q);
+  gom::TrialResult r = s.trial;
+  if (smooth) *smooth = std::move(s);
+  return r;
+}
+
 int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   const std::string& trial_path = a.trial;
   const std::string& out_path = a.out;
@@ -136,17 +152,9 @@ int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
 
   const auto t0 = std::chrono::steady_clock::now();
   gom::TrialResult r;
-  if (a.smooth.empty()) {
-    r = gom::solve_trial(model, trial, opt, initial_q);
-  } else {
-    gom::SmoothOptions so;
-    so.frame = opt;
-    so.frame.progress = nullptr;  // the bar would end at the per-frame solve
-    if (a.smooth != "auto") so.weight = std::stod(a.smooth);  // checked by the executable
-    gom::SmoothResult s = gom::smooth_trial(model, trial, so, initial_q);
-    report_smoothing(model, s, a.smooth == "auto");
-    r = std::move(s.trial);
-  }
+  gom::SmoothResult smoothed;
+  r = solve_or_smooth(model, trial, opt, initial_q, a, &smoothed);
+  if (!a.smooth.empty()) report_smoothing(model, smoothed, a.smooth == "auto");
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (user_model) {
@@ -189,8 +197,14 @@ GomPigAngles gom_pig_angles(const AnglesOptions& a, const Trial& trial) {
   gom::BatchOptions opt;
   opt.threads = a.threads;
   const PigGomSetup s = pig_gom_setup(a, trial, opt.method, true);
-  const gom::TrialResult r = gom::solve_trial(s.pig.model, trial, opt, s.initial_q);
+  gom::SmoothResult smoothed;
+  const gom::TrialResult r = solve_or_smooth(s.pig.model, trial, opt, s.initial_q, a, &smoothed);
   GomPigAngles out;
+  if (!a.smooth.empty())
+    out.smoothing = a.smooth == "auto"
+                        ? detail::concat("smoothed over time, automatic weights (marker noise ",
+                                         std::round(smoothed.noise_mm * 100) / 100, " mm)")
+                        : "smoothed over time, weight " + a.smooth;
   out.table = gom::pig_gom_table(s.pig, r, trial, s.prog.R_lab_progression);
   for (std::size_t m = 0; m < r.marker_count; ++m) {
     double sum = 0;

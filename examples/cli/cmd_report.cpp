@@ -24,7 +24,7 @@ namespace {
 struct ReportOptions {
   std::vector<std::string> trials;
   std::string subject, static_path, norms, out, up, prefix, title = "Gait analysis report";
-  std::string curves = "cycles", method = "pig";
+  std::string curves = "cycles", method = "pig", smooth;
   int threads = 1;
   long fill_gaps = 0, points = 51;
   bool kinetics = false, anonymise = false;
@@ -60,6 +60,11 @@ int run_report(const ReportOptions& o) {
   if (gom && o.kinetics)
     throw UsageError(
         "--kinetics goes with --method pig (the kinetics use Plug-in-Gait's segments)");
+  if (!o.smooth.empty()) {
+    if (!gom)
+      throw UsageError("--smooth goes with --method gom (the smoother solves the joints' chain)");
+    check_smooth_value(o.smooth);
+  }
 #ifndef GAITKIN_CLI_HAVE_GOM
   if (gom)
     throw UsageError("--method gom needs gaitkin built with Ceres (gaitkin::gom was not found)");
@@ -73,6 +78,7 @@ int run_report(const ReportOptions& o) {
   d.method = gom ? "global optimisation with joint constraints (Lu & O'Connor 1999) of the "
                    "Plug-in-Gait lower body"
                  : "Plug-in-Gait";
+  if (!o.smooth.empty()) d.method += ", all frames together (smoothed over time, docs/gom.md)";
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
@@ -117,12 +123,14 @@ int run_report(const ReportOptions& o) {
       a.up = o.up;
       a.method = "gom";
       a.threads = o.threads;
+      a.smooth = o.smooth;
       if (!o.prefix.empty()) {
         a.prefix = o.prefix;
         a.given.insert("--prefix");
       }
       GomPigAngles g = gom_pig_angles_module(a, trial);
       r.table = std::move(g.table);
+      if (!g.smoothing.empty()) rt.notes.push_back(g.smoothing);
       rt.marker_residual_rms_mm = std::move(g.marker_rms_mm);
       if (g.unsolved_frames)
         rt.notes.push_back(std::to_string(g.unsolved_frames) +
@@ -195,7 +203,8 @@ Command add_report(CLI::App& app) {
   CLI::App* sub = add_command(
       app, "report", "a visit's trials as one self-contained HTML report",
       "gaitkin report TRIAL... [--subject S.vsk] [--static STATIC.c3d] [--norms norms.json]\n"
-      "                      [--method pig|gom] [--threads N] [--kinetics]\n"
+      "                      [--method pig|gom [--smooth [auto|WEIGHT]]] [--threads N] "
+      "[--kinetics]\n"
       "                      [--curves cycles|mean-sd] [--anonymise]\n"
       "                      [--fill-gaps MAXFRAMES] [--points N] [--title TEXT] -o report.html",
       "One HTML page (inline SVG and CSS: it opens anywhere, prints to A4) for the trials of a\n"
@@ -223,6 +232,12 @@ Command add_report(CLI::App& app) {
                   "lower body calibrated on --static, each marker's residual in the data quality")
       ->type_name("pig|gom")
       ->check(one_of({"pig", "gom"}));
+  sub->add_option("--smooth", o->smooth,
+                  "--method gom: all frames together, each coordinate's second differences\n"
+                  "penalised (as gaitkin angles --smooth; weights from the data by default)")
+      ->type_name("auto|WEIGHT")
+      ->expected(0, 1)
+      ->default_str("auto");
   sub->add_option("--threads", o->threads, "threads of the --method gom solve (default 1)")
       ->type_name("N")
       ->check(whole_number(1, 256));

@@ -40,6 +40,10 @@ Command add_norms(CLI::App& app);
 Command add_plates(CLI::App& app);
 Command add_report(CLI::App& app);
 
+/// Checks the value of --smooth (angles, report; `smooth` in --config): "auto" or a weight
+/// >= 0, else a UsageError; in common.cpp.
+void check_smooth_value(const std::string& value);
+
 /// `v` with `decimals` decimals, trailing zeros dropped ("377", "29.5"); in cmd_events.cpp.
 std::string short_decimal(double v, int decimals);
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
@@ -85,6 +86,14 @@ std::string marker_prefix(const AnglesOptions& o, const Trial& trial) {
   return prefixes.size() == 1 ? prefixes[0] : std::string();
 }
 
+void check_smooth_value(const std::string& value) {
+  if (value == "auto") return;
+  char* end = nullptr;
+  const double w = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(w) || w < 0)
+    throw UsageError("--smooth: expected auto or a weight >= 0, got '" + value + "'");
+}
+
 AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool quiet) {
   AnglesSubject out;
   SubjectMeasurements& m = out.measurements;
@@ -105,9 +114,10 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool qu
   const Trial& st = *out.static_trial;
   std::FILE* log = quiet ? nullptr : stderr;
   // Plug-in-Gait's foot offsets come from the static HEE-TOE axis. A static trial without
-  // heels (a Kinect's twelve front landmarks) with --no-heel keeps the subject's offsets.
+  // heels (a Kinect's twelve front landmarks) with --method gom --no-heel keeps the subject's
+  // offsets (`no-heel` from --config does not apply to --method pig).
   const std::string prefix = marker_prefix(o, st);
-  if (o.no_heel && !pig_static_has_heels(st, prefix)) {
+  if (o.no_heel && o.method == "gom" && !pig_static_has_heels(st, prefix)) {
     if (log)
       std::fprintf(log,
                    "static calibration: '%s' has no LHEE/RHEE (--no-heel): the feet keep the "

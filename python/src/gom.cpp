@@ -295,16 +295,19 @@ void bind_gom(py::module_& m) {
         gom::SmoothOptions opt;
         opt.frame.threads = threads;
         opt.max_gap_s = max_gap_s;
+        const std::string expected =
+            "weight: expected 'auto', a number >= 0 or one per coordinate, got ";
         if (py::isinstance<py::str>(weight)) {
           if (weight.cast<std::string>() != "auto")
-            throw gaitkin::InvalidArgument(
-                "weight: expected 'auto', a number >= 0 or one per "
-                "coordinate, got '" +
-                weight.cast<std::string>() + "'");
-        } else if (py::isinstance<py::float_>(weight) || py::isinstance<py::int_>(weight)) {
-          opt.weight = weight.cast<double>();
-        } else {
+            throw gaitkin::InvalidArgument(expected + "'" + weight.cast<std::string>() + "'");
+        } else if (py::isinstance<py::bool_>(weight) || weight.is_none()) {
+          throw gaitkin::InvalidArgument(expected + py::str(weight).cast<std::string>());
+        } else if (py::isinstance<py::sequence>(weight) || py::isinstance<py::array>(weight)) {
           opt.weights = as_std_vector(weight, "weight");
+        } else {
+          opt.weight = weight.cast<double>();  // numpy scalars too
+          if (!std::isfinite(opt.weight))      // NaN would mean automatic: say "auto"
+            throw gaitkin::InvalidArgument(expected + gaitkin::detail::concat(opt.weight));
         }
         const bool pig = py::isinstance<PyPigGomModel>(model);
         const PyPigGomModel* p = pig ? &model.cast<const PyPigGomModel&>() : nullptr;

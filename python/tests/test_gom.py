@@ -239,8 +239,11 @@ def test_smooth_equals_the_command_line_and_reports_its_weights(data, cli, tmp_p
     assert (one["weights"] == 100.0).all()
     per = gom.smooth(model, trial, weight=list(one["weights"]))
     assert np.array_equal(per["coordinates"], one["coordinates"])
-    with pytest.raises(ValueError, match="auto"):
-        gom.smooth(model, trial, weight="often")
+    assert np.array_equal(gom.smooth(model, trial, weight=np.float64(100.0))["coordinates"],
+                          one["coordinates"])
+    for bad in ("often", True, float("nan"), None):
+        with pytest.raises(ValueError, match="auto"):
+            gom.smooth(model, trial, weight=bad)
     with pytest.raises(ValueError):
         gom.smooth(model, trial, weight=-1.0)
     with pytest.raises(ValueError):

@@ -97,6 +97,10 @@ check "--no-heel takes a static trial without HEE and says the feet keep the sub
 same_ok() { awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
                      { if (!c || $c == "" || $c > 1e-5) bad = 1; n++ } END { exit bad || !c || n < 30 }' agree_nh.csv; }
 check "... and its angles equal those calibrated with the heels (RMSE < 1e-5)" same_ok
+printf '[model]\nno-heel = true\n' > noheel.ini
+"$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static st_noheel.csv \
+  --config noheel.ini --out pig_noheel.csv 2>err.txt; rc=$?
+check "no-heel from --config does not skip --method pig's static calibration (it needs HEE)" '[ $rc -ne 0 ] && ! grep -q "the feet keep the subject" err.txt && [ ! -e pig_noheel.csv ]'
 "$gk" convert "$v/Movement_trial.c3d" mv_heel.csv 2>/dev/null
 noheel mv_heel.csv > mv_noheel.csv
 "$gk" angles "$v/Movement_trial.c3d" --subject "$v/Test.vsk" --static mv_noheel.csv \

@@ -246,3 +246,20 @@ def test_global_optimisation_reports_its_angles_and_marker_residuals(tmp_path):
                   "--kinetics", "-o", d / "x.html", check=False)
     assert bad.returncode == 2 and "--kinetics" in bad.stderr
     assert not (d / "x.html").exists()
+    # --smooth: the angles of `gaitkin angles --method gom --smooth 100` (so the GPS is theirs),
+    # and the page says how they were made.
+    gaitkin("report", VICON / "Movement_trial.c3d", *common, "--method", "gom", "--smooth", "100",
+            "--norms", d / "norms.json", "-o", d / "smooth.html")
+    html = (d / "smooth.html").read_text()
+    assert "smoothed over time" in html and "weight 100" in html
+    gaitkin("angles", VICON / "Movement_trial.c3d", *common, "--method", "gom", "--smooth", "100",
+            "-o", d / "gs.csv")
+    gaitkin("cycles", d / "gs.csv", "--trial", VICON / "Movement_trial.c3d", "-o", d / "cs.csv",
+            "--summary", d / "ss.json", "--norms", d / "norms.json")
+    smoothed = json.loads((d / "ss.json").read_text())["scores"]["gps"]["overall"]
+    assert f"GPS {smoothed:.2f} deg" in html and f"{smoothed:.2f}" != f"{gps:.2f}"
+    for args in (["--smooth"], ["--method", "gom", "--smooth", "-1"]):
+        bad = gaitkin("report", VICON / "Movement_trial.c3d", *common, *args, "-o", d / "x.html",
+                      check=False)
+        assert bad.returncode == 2 and "--smooth" in bad.stderr, args
+    assert not (d / "x.html").exists()

@@ -401,9 +401,10 @@ struct KinectTrackingScore {
     err_max_mm = std::max(err_max_mm, e);
   }
   /// Issue 20's acceptance: at least 95 % tracked, mean error within 3 mm, no swap, NaN in
-  /// every occluded landmark-frame.
+  /// every occluded landmark-frame; and no estimate beyond 25 mm of its truth.
   bool meets_acceptance() const {
-    return rate() >= 0.95 && mean_mm() <= 3.0 && swaps == 0 && occluded_nan == occluded;
+    return rate() >= 0.95 && mean_mm() <= 3.0 && swaps == 0 && beyond == 0 &&
+           occluded_nan == occluded;
   }
 };
 
