@@ -259,6 +259,7 @@ std::string content_hash(const ManifestRow& r, std::vector<std::uint8_t>& trial_
 
 struct BatchOptions {
   std::string input, out, shard, up, body = "lower", norms;
+  std::string method = "pig", smooth;       // --method pig|gom, --smooth (gom)
   std::shared_ptr<const Norms> norms_data;  // --norms, read once
   std::string norms_hash;                   // of the norms file's content
   int jobs = 0;
@@ -273,6 +274,10 @@ struct BatchOptions {
 // The options that change a trial's results, as canonical JSON: a trial is redone when they do.
 std::string options_json(const BatchOptions& o) {
   nlohmann::ordered_json j;
+  if (o.method != "pig") {  // pig databases keep the hash they had before --method
+    j["method"] = o.method;
+    if (!o.smooth.empty()) j["smooth"] = o.smooth;
+  }
   j["body"] = o.body;
   j["kinetics"] = o.kinetics;
   j["fill_gaps"] = o.fill_gaps;
@@ -346,7 +351,31 @@ void run_pipeline(const BatchOptions& o, TrialResult& r, const std::vector<std::
   po.up = o.up;
   po.body = o.body == "full" ? PigBody::Full : PigBody::Lower;
   po.kinetics = o.kinetics;
-  PigTrialResult pig = pig_of_trial(r.row.trial, trial, po, &r.warnings);
+  PigTrialResult pig;
+  if (o.method == "gom") {
+#ifdef GAITKIN_CLI_HAVE_GOM
+    // The Plug-in-Gait lower body by global optimisation, calibrated on the row's static trial
+    // (as `gaitkin angles --method gom [--smooth]`; a row without one fails).
+    AnglesOptions a;
+    a.trial = r.row.trial;
+    a.subject = r.row.subject;
+    a.static_path = r.row.static_path;
+    a.up = o.up;
+    a.method = "gom";
+    a.smooth = o.smooth;
+    if (a.static_path.empty())
+      throw InvalidArgument("--method gom needs the row's static trial (the static column)");
+    GomPigAngles g = gom_pig_angles_module(a, trial);
+    pig.table = std::move(g.table);
+    if (g.unsolved_frames)
+      r.warnings.push_back(std::to_string(g.unsolved_frames) +
+                           " frames unsolved (too few markers): NaN");
+#else
+    throw UsageError("--method gom needs gaitkin built with Ceres (gaitkin::gom was not found)");
+#endif
+  } else {
+    pig = pig_of_trial(r.row.trial, trial, po, &r.warnings);
+  }
   // Events as `gaitkin cycles` takes them: stored, else detected from the markers.
   EventDetectionOptions detection;
   detection.up = stated_up(o.up);
@@ -596,6 +625,23 @@ int run_batch(BatchOptions o) {
   if (o.out.empty()) throw UsageError("--out is required (see gaitkin batch --help)");
   if (o.cutoff_hz <= 0 && o.order != 2)
     throw UsageError("--order goes with --cutoff (no filter is run without a cut-off)");
+  if (!o.smooth.empty()) {
+    if (o.method != "gom")
+      throw UsageError("--smooth goes with --method gom (the smoother solves the joints' chain)");
+    check_smooth_value(o.smooth);
+  }
+  if (o.method == "gom") {
+    if (o.kinetics)
+      throw UsageError(
+          "--kinetics goes with --method pig (the kinetics use Plug-in-Gait's segments)");
+    if (o.body != "lower")
+      throw UsageError("--body full goes with --method pig (the gom model is the lower body)");
+#ifdef GAITKIN_CLI_HAVE_GOM
+    load_gom_module();
+#else
+    throw UsageError("--method gom needs gaitkin built with Ceres (gaitkin::gom was not found)");
+#endif
+  }
   if (!o.shard.empty()) {
     const auto slash = o.shard.find('/');
     long i = 0, n = 0;
@@ -855,6 +901,7 @@ Command add_batch(CLI::App& app) {
   CLI::App* sub = add_command(
       app, "batch", "an archive's trials through one pipeline into a SQLite database",
       "gaitkin batch MANIFEST.csv|FOLDER -o|--out results.sqlite [--jobs N] [--shard I/N]\n"
+      "                     [--method pig|gom [--smooth [auto|WEIGHT]]]\n"
       "                     [--body lower|full] [--kinetics] [--fill-gaps MAXFRAMES]\n"
       "                     [--cutoff HZ [--order N]] [--points N] [--norms norms.json]\n"
       "                     [--up AXIS]\n"
@@ -880,6 +927,17 @@ Command add_batch(CLI::App& app) {
       ->check(whole_number(1, 256));
   sub->add_option("--shard", o->shard, "process only the I-th of N shards (1 <= I <= N)")
       ->type_name("I/N");
+  sub->add_option("--method", o->method,
+                  "pig: Plug-in-Gait (default); gom: global optimisation of the Plug-in-Gait\n"
+                  "lower body, calibrated on each row's static trial")
+      ->type_name("pig|gom")
+      ->check(one_of({"pig", "gom"}));
+  sub->add_option("--smooth", o->smooth,
+                  "--method gom: all frames together (as gaitkin angles --smooth; weights from\n"
+                  "the data by default)")
+      ->type_name("auto|WEIGHT")
+      ->expected(0, 1)
+      ->default_str("auto");
   sub->add_option("--body", o->body, "lower (default) or full body Plug-in-Gait")
       ->type_name("lower|full")
       ->check(one_of({"lower", "full"}));

@@ -112,6 +112,9 @@ int run_angles_gom_module(const AnglesOptions& o, const Trial& trial);
 /// loads the gom module and runs its `gaitkin_cli_gom_pig` (gom_module.cpp); `o` needs
 /// --static (and the subject), as `gaitkin angles --method gom`.
 GomPigAngles gom_pig_angles_module(const AnglesOptions& o, const Trial& trial);
+/// Loads the gom module now, or throws saying why it cannot (gom_module.cpp): `gaitkin batch
+/// --method gom` does it before its threads start, which then only look its symbols up.
+void load_gom_module();
 
 // ---- common.cpp: compiled into the executable and into the gom module ----------------------
 

@@ -90,6 +90,8 @@ int run_angles_gom_module(const AnglesOptions& o, const Trial& trial) {
   return 0;
 }
 
+void load_gom_module() { gom_symbol("gom", "gaitkin_cli_gom_pig"); }
+
 GomPigAngles gom_pig_angles_module(const AnglesOptions& o, const Trial& trial) {
   const auto run = reinterpret_cast<GomModulePig>(gom_symbol("gom", "gaitkin_cli_gom_pig"));
   GomPigAngles out;

@@ -67,6 +67,27 @@ def content(db_path):
     return out
 
 
+def cycles_equal(db, tid, cycles_csv):
+    """Checks the trial's cycle rows against `gaitkin cycles`'s per-cycle rows (the side's own
+    columns), every value and nothing more; returns how many were compared."""
+    stored = {(s, c, v, p): x for s, c, v, p, x in db.execute(
+        "SELECT side, cycle, variable, percent, value FROM cycles WHERE trial_id = ?", (tid,))}
+    compared = 0
+    with open(cycles_csv, newline="") as f:
+        for row in csv.DictReader(f):
+            if row["cycle"] in ("mean", "sd"):
+                continue
+            for name, cell in row.items():
+                if name in ("side", "cycle", "percent") or name[0] != row["side"][0]:
+                    continue
+                key = (row["side"], int(row["cycle"]), name, float(row["percent"]))
+                value = stored.pop(key)
+                assert (value is None and cell == "") or value == float(cell), key
+                compared += 1
+    assert not stored
+    return compared
+
+
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
     """The acceptance manifest, run once."""
@@ -115,22 +136,8 @@ def test_the_database_equals_the_single_trial_commands(run, tmp_path):
     gaitkin("events", trial, "--source", "markers", "-o", tmp_path / "events.csv")
     db = sqlite3.connect(d / "results.sqlite")
     (tid,) = db.execute("SELECT trial_id FROM trials WHERE status = 'ok'").fetchone()
-    # Cycles: every value of the command's per-cycle rows, for the side's own columns.
-    stored = {(s, c, v, p): x for s, c, v, p, x in db.execute(
-        "SELECT side, cycle, variable, percent, value FROM cycles WHERE trial_id = ?", (tid,))}
-    compared = 0
-    with open(tmp_path / "cycles.csv", newline="") as f:
-        for row in csv.DictReader(f):
-            if row["cycle"] in ("mean", "sd"):
-                continue
-            for name, cell in row.items():
-                if name in ("side", "cycle", "percent") or name[0] != row["side"][0]:
-                    continue
-                key = (row["side"], int(row["cycle"]), name, float(row["percent"]))
-                value = stored.pop(key)
-                assert (value is None and cell == "") or value == float(cell), key
-                compared += 1
-    assert compared == 3 * 18 * 101 and not stored  # 1 left and 2 right cycles, 18 angles a side
+    # 1 left and 2 right cycles, 18 angles a side.
+    assert cycles_equal(db, tid, tmp_path / "cycles.csv") == 3 * 18 * 101
     # Spatiotemporal parameters: the summary's cycles and means.
     summary = json.loads((tmp_path / "summary.json").read_text())
     for side in ("Left", "Right"):
@@ -339,3 +346,38 @@ def test_scores_against_norms_equal_gaitkin_cycles(tmp_path):
     r = gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "r.sqlite", "--norms",
                 tmp_path / "norms.json")
     assert "1 processed" in r.stderr
+
+
+def test_global_optimisation_and_smoothing_equal_the_single_trial_commands(run, tmp_path):
+    # --method gom --smooth 100: each row's static trial calibrates the chain; the cycles equal
+    # those of `gaitkin angles --method gom --smooth 100` and `gaitkin cycles`; a row without a
+    # static trial fails alone. A Plug-in-Gait database's options do not name a method (their
+    # hash is the one databases had before --method existed).
+    d, _ = run
+    trial = VICON / "Movement_trial.c3d"
+    write_manifest(tmp_path / "m.csv", [
+        [trial, VICON / "Test.vsk", VICON / "Static_trial.c3d", "V1", "stairs", "slow"],
+        [d / "other.c3d", VICON / "Test.vsk", "", "V1", "stairs", "slow"]])
+    r = gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "gom.sqlite", "--method", "gom",
+                "--smooth", "100", check=False)
+    assert r.returncode == 1 and "1 processed" in r.stderr and "1 failed" in r.stderr, r.stderr
+    gaitkin("angles", trial, "--subject", VICON / "Test.vsk", "--static",
+            VICON / "Static_trial.c3d", "--method", "gom", "--smooth", "100",
+            "-o", tmp_path / "angles.csv")
+    gaitkin("cycles", tmp_path / "angles.csv", "--trial", trial, "-o", tmp_path / "cycles.csv")
+    db = sqlite3.connect(tmp_path / "gom.sqlite")
+    rows = {pathlib.Path(p).name: (s, e, o) for p, s, e, o in
+            db.execute("SELECT path, status, error, options FROM trials")}
+    assert rows["other.c3d"][0] == "failed" and "static" in rows["other.c3d"][1]
+    status, _, options = rows["Movement_trial.c3d"]
+    assert status == "ok" and json.loads(options)["method"] == "gom"
+    assert json.loads(options)["smooth"] == "100"
+    (tid,) = db.execute("SELECT trial_id FROM trials WHERE status = 'ok'").fetchone()
+    assert cycles_equal(db, tid, tmp_path / "cycles.csv") == 3 * 18 * 101
+    pig = sqlite3.connect(d / "results.sqlite")
+    assert all("method" not in json.loads(o) for (o,) in pig.execute("SELECT options FROM trials"))
+    for args in (["--smooth"], ["--method", "gom", "--kinetics"], ["--method", "gom", "--body",
+                                                                   "full"]):
+        r = gaitkin("batch", tmp_path / "m.csv", "-o", tmp_path / "x.sqlite", *args, check=False)
+        assert r.returncode == 2, args
+    assert not (tmp_path / "x.sqlite").exists()
