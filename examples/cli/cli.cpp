@@ -285,6 +285,13 @@ CLI::Option* add_fill_gaps(CLI::App* app, long& into, const std::string& group) 
       ->group(group);
 }
 
+CLI::Option* add_smooth(CLI::App* app, std::string& into, const std::string& help) {
+  return app->add_option("--smooth", into, help)
+      ->type_name("auto|WEIGHT")
+      ->expected(0, 1)
+      ->default_str("auto");
+}
+
 // ---- the pipeline file -------------------------------------------------------------------
 
 const std::vector<PipelineKey>& pipeline_keys() {

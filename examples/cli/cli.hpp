@@ -80,6 +80,9 @@ void add_lowpass(CLI::App* app, double& cutoff_hz, int& order, bool cutoff_requi
                  const std::string& group);
 /// --fill-gaps MAXFRAMES.
 CLI::Option* add_fill_gaps(CLI::App* app, long& into, const std::string& group);
+/// --smooth [auto|WEIGHT] (an optional value: "auto" when given alone, empty when not given);
+/// the value is checked by check_smooth_value().
+CLI::Option* add_smooth(CLI::App* app, std::string& into, const std::string& help);
 
 // ---- the pipeline file -------------------------------------------------------------------
 

@@ -413,13 +413,10 @@ Command add_angles(CLI::App& app) {
       ->type_name("MODEL.json")
       ->check(existing_file())
       ->group(model);
-  sub->add_option("--smooth", o->smooth,
-                  "gom: estimate all frames together, each coordinate's second differences\n"
-                  "penalised; weights from the data (auto, the default) or one WEIGHT for all;\n"
-                  "bridges gaps of up to 0.5 s (docs/gom.md)")
-      ->type_name("auto|WEIGHT")
-      ->expected(0, 1)
-      ->default_str("auto")
+  add_smooth(sub, o->smooth,
+             "gom: estimate all frames together, each coordinate's second differences\n"
+             "penalised; weights from the data (auto, the default) or one WEIGHT for all;\n"
+             "bridges gaps of up to 0.5 s (docs/gom.md)")
       ->group(model);
   add_threads(sub, o->threads)->group(model);
   sub->add_option("--poses", o->poses,

@@ -932,12 +932,9 @@ Command add_batch(CLI::App& app) {
                   "lower body, calibrated on each row's static trial")
       ->type_name("pig|gom")
       ->check(one_of({"pig", "gom"}));
-  sub->add_option("--smooth", o->smooth,
-                  "--method gom: all frames together (as gaitkin angles --smooth; weights from\n"
-                  "the data by default)")
-      ->type_name("auto|WEIGHT")
-      ->expected(0, 1)
-      ->default_str("auto");
+  add_smooth(sub, o->smooth,
+             "--method gom: all frames together (as gaitkin angles --smooth; weights from\n"
+             "the data by default)");
   sub->add_option("--body", o->body, "lower (default) or full body Plug-in-Gait")
       ->type_name("lower|full")
       ->check(one_of({"lower", "full"}));

@@ -232,12 +232,9 @@ Command add_report(CLI::App& app) {
                   "lower body calibrated on --static, each marker's residual in the data quality")
       ->type_name("pig|gom")
       ->check(one_of({"pig", "gom"}));
-  sub->add_option("--smooth", o->smooth,
-                  "--method gom: all frames together, each coordinate's second differences\n"
-                  "penalised (as gaitkin angles --smooth; weights from the data by default)")
-      ->type_name("auto|WEIGHT")
-      ->expected(0, 1)
-      ->default_str("auto");
+  add_smooth(sub, o->smooth,
+             "--method gom: all frames together, each coordinate's second differences\n"
+             "penalised (as gaitkin angles --smooth; weights from the data by default)");
   sub->add_option("--threads", o->threads, "threads of the --method gom solve (default 1)")
       ->type_name("N")
       ->check(whole_number(1, 256));
