@@ -933,8 +933,8 @@ Command add_batch(CLI::App& app) {
       ->type_name("pig|gom")
       ->check(one_of({"pig", "gom"}));
   add_smooth(sub, o->smooth,
-             "--method gom: all frames together (as gaitkin angles --smooth; weights from\n"
-             "the data by default)");
+             "--method gom: all frames together (as gaitkin angles\n"
+             "--smooth; weights from the data by default)");
   sub->add_option("--body", o->body, "lower (default) or full body Plug-in-Gait")
       ->type_name("lower|full")
       ->check(one_of({"lower", "full"}));
