@@ -123,30 +123,36 @@ kgom=(out/kinect_markers.csv --subject "$kw/subject.json" --static out/kinect_st
       --method gom --no-heel --up +z)
 "$gk" angles --kinect-skeleton "$kw/skeleton.csv" --out out/kinect_skeleton_angles.csv 2> /dev/null
 kcols=LPelvisAngles_X,RHipAngles_X,RHipAngles_Y,RKneeAngles_X,RAnkleAngles_X,LHipAngles_X,LKneeAngles_X,LAnkleAngles_X
-variants=(ir gom gom_smooth skeleton)
+# One block of columns per variant; global optimisation only when the gom module is there.
+variants=(ir gom skeleton)
+titles=(" IR markers + Plug-in-Gait" " IR markers + constraints (gom)" " Kinect skeleton (chapter 2)")
 if ! "$gk" angles "${kgom[@]}" --out out/kinect_gom_angles.csv 2> out/kinect_gom.log ||
    ! "$gk" angles "${kgom[@]}" --smooth --out out/kinect_gom_smooth_angles.csv 2> out/kinect_gom_smooth.log; then
-  echo "(global optimisation skipped: $(tail -1 out/kinect_gom.log); its columns are the truth's)"
-  cp out/kinect_truth_angles.csv out/kinect_gom_angles.csv
-  cp out/kinect_truth_angles.csv out/kinect_gom_smooth_angles.csv
+  echo "(global optimisation skipped: $(tail -1 out/kinect_gom.log))"
+  variants=(ir skeleton)
+  titles=("${titles[0]}" "${titles[2]}")
 fi
-for v in "${variants[@]}"; do
+files=()
+for v in "${variants[@]}" $([ ${#variants[@]} -eq 3 ] && echo gom_smooth); do
   "$gk" agree out/kinect_truth_angles.csv "out/kinect_${v}_angles.csv" --columns "$kcols" --format csv \
     > "out/kinect_agreement_$v.csv"
 done
-printf '%-15s|%-31s|%-31s|%-31s\n' "" " IR markers + Plug-in-Gait" " IR markers + constraints (gom)" \
-  " Kinect skeleton (chapter 2)"
-printf '%-15s|%7s %6s %8s %6s |%7s %6s %8s %6s |%7s %6s %8s %6s\n' angle r CCC "ICC(A,1)" RMSE \
-  r CCC "ICC(A,1)" RMSE r CCC "ICC(A,1)" RMSE
-paste -d, out/kinect_agreement_ir.csv out/kinect_agreement_gom.csv out/kinect_agreement_skeleton.csv |
-  awk -F, 'NR > 1 && $1 != "average" {
-  printf "%-15s|%7.3f %6.3f %8.3f %6.2f |%7.3f %6.3f %8.3f %6.2f |%7.3f %6.3f %8.3f %6.2f\n", $1, $3, $6, $9, $15, $21, $24, $27, $33, $39, $42, $45, $51 }'
-awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
-         $1 == "average" { printf "%s", $c; exit }' out/kinect_agreement_gom.csv > out/kinect_rmse_gom.txt
-awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
-         $1 == "average" { printf "%s", $c; exit }' out/kinect_agreement_gom_smooth.csv > out/kinect_rmse_gom_smooth.txt
-printf 'gom with --smooth (the whole walk at once, docs/gom.md): mean RMSE %.2f deg, per frame %.2f deg\n' \
-  "$(cat out/kinect_rmse_gom_smooth.txt)" "$(cat out/kinect_rmse_gom.txt)"
+for v in "${variants[@]}"; do files+=("out/kinect_agreement_$v.csv"); done
+printf '%-15s' ""
+for t in "${titles[@]}"; do printf '|%-31s' "$t"; done
+printf '\n%-15s' angle
+for t in "${titles[@]}"; do printf '|%7s %6s %8s %6s ' r CCC "ICC(A,1)" RMSE; done
+printf '\n'
+# Each agreement CSV has 18 columns: r, CCC, ICC(A,1) and RMSE are its 3rd, 6th, 9th and 15th.
+paste -d, "${files[@]}" | awk -F, -v nb=${#files[@]} 'NR > 1 && $1 != "average" {
+  printf "%-15s", $1
+  for (b = 0; b < nb; b++) { o = 18 * b; printf "|%7.3f %6.3f %8.3f %6.2f ", $(o + 3), $(o + 6), $(o + 9), $(o + 15) }
+  printf "\n" }'
+if [ ${#variants[@]} -eq 3 ]; then
+  mean_rmse() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
+                         $1 == "average" { printf "%.2f", $c; exit }' "$1"; }
+  echo "gom with --smooth (the whole walk at once, docs/gom.md): mean RMSE $(mean_rmse out/kinect_agreement_gom_smooth.csv) deg, per frame $(mean_rmse out/kinect_agreement_gom.csv) deg"
+fi
 echo "(degrees; r undefined where the rendered angle is constant; pelvis tilt rests on SACR"
 echo " estimated from the skeleton's SpineBase, as in the thesis)"
 echo
