@@ -103,7 +103,8 @@ void report_smoothing(const gom::Model& model, const gom::SmoothResult& s, bool 
 }
 
 // The whole trial: solved frame by frame, or smoothed as AnglesOptions::smooth says (auto or a
-// weight, checked by the executable). `smooth` (optional) receives what the smoother found.
+// weight, checked by the executable). `smooth` (optional) receives what the smoother found,
+// its `trial` moved into the result.
 gom::TrialResult solve_or_smooth(const gom::Model& model, const Trial& trial,
                                  const gom::BatchOptions& opt, const std::vector<double>& initial_q,
                                  const AnglesOptions& a, gom::SmoothResult* smooth = nullptr) {
@@ -113,7 +114,7 @@ gom::TrialResult solve_or_smooth(const gom::Model& model, const Trial& trial,
   so.frame.progress = nullptr;  // the bar would end at the per-frame solve
   if (a.smooth != "auto") so.weight = std::stod(a.smooth);
   gom::SmoothResult s = gom::smooth_trial(model, trial, so, initial_q);
-  gom::TrialResult r = s.trial;
+  gom::TrialResult r = std::move(s.trial);
   if (smooth) *smooth = std::move(s);
   return r;
 }

@@ -356,11 +356,7 @@ void run_pipeline(const BatchOptions& o, TrialResult& r, const std::vector<std::
 #ifdef GAITKIN_CLI_HAVE_GOM
     // The Plug-in-Gait lower body by global optimisation, calibrated on the row's static trial
     // (as `gaitkin angles --method gom [--smooth]`; a row without one fails).
-    AnglesOptions a;
-    a.trial = r.row.trial;
-    a.subject = r.row.subject;
-    a.static_path = r.row.static_path;
-    a.up = o.up;
+    AnglesOptions a = angles_options_of(r.row.trial, po);
     a.method = "gom";
     a.smooth = o.smooth;
     if (a.static_path.empty())

@@ -116,18 +116,10 @@ int run_report(const ReportOptions& o) {
     PigTrialResult r;
 #ifdef GAITKIN_CLI_HAVE_GOM
     if (gom) {
-      AnglesOptions a;
-      a.trial = path;
-      a.subject = o.subject;
-      a.static_path = o.static_path;
-      a.up = o.up;
+      AnglesOptions a = angles_options_of(path, po);
       a.method = "gom";
       a.threads = o.threads;
       a.smooth = o.smooth;
-      if (!o.prefix.empty()) {
-        a.prefix = o.prefix;
-        a.given.insert("--prefix");
-      }
       GomPigAngles g = gom_pig_angles_module(a, trial);
       r.table = std::move(g.table);
       if (!g.smoothing.empty()) rt.notes.push_back(g.smoothing);

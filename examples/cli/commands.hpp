@@ -75,6 +75,9 @@ struct PigOfTrialOptions {
 PigTrialResult pig_of_trial(const std::string& path, const Trial& trial,
                             const PigOfTrialOptions& options,
                             std::vector<std::string>* warnings = nullptr);
+/// The `gaitkin angles` options of `options` for the trial at `path` (subject, static trial,
+/// prefix, vertical): what pig_of_trial() runs, and what report and batch give the gom module.
+AnglesOptions angles_options_of(const std::string& path, const PigOfTrialOptions& options);
 
 /// A trial's gait events as `cycles`, `batch` and `norms build` take them: the stored ones,
 /// else those detected from the markers (with the vertical the detection decided).

@@ -154,16 +154,22 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool qu
   return out;
 }
 
-PigTrialResult pig_of_trial(const std::string& path, const Trial& trial, const PigOfTrialOptions& o,
-                            std::vector<std::string>* warnings) {
+AnglesOptions angles_options_of(const std::string& path, const PigOfTrialOptions& o) {
   AnglesOptions a;
   a.trial = path;
   a.subject = o.subject;
   a.static_path = o.static_path;
+  a.up = o.up;
   if (!o.prefix.empty()) {
     a.prefix = o.prefix;
     a.given.insert("--prefix");
   }
+  return a;
+}
+
+PigTrialResult pig_of_trial(const std::string& path, const Trial& trial, const PigOfTrialOptions& o,
+                            std::vector<std::string>* warnings) {
+  const AnglesOptions a = angles_options_of(path, o);
   const PigModel model(angles_subject(a, trial, true).measurements);
   PigTrialOptions po;
   po.body = o.body;
