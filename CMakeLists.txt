@@ -22,6 +22,7 @@ endif()
 
 option(GAITKIN_BUILD_TESTS "Build gaitkin's tests" ${GAITKIN_IS_TOP_LEVEL})
 option(GAITKIN_BUILD_CLI "Build and install the gaitkin command" ${GAITKIN_IS_TOP_LEVEL})
+option(GAITKIN_CLI_STATIC "Link the gaitkin command statically where the static libraries are there (faster start-up)" ON)
 option(GAITKIN_BUILD_EXAMPLES "Build the example programs" ${GAITKIN_IS_TOP_LEVEL})
 option(GAITKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 set(GAITKIN_TEST_CXX_FLAGS "" CACHE STRING

@@ -13,6 +13,7 @@
 // usage: gom_synthetic MARKERS.csv MODEL.json [-o OUT.csv] [--threads N] [--ceres]
 //                      [--truth TRUTH.csv --max-rmse X]
 #include <gaitkin/gom/batch.hpp>
+#include <gaitkin/gom/residuals.hpp>  // --ceres
 #include <gaitkin/io/csv.hpp>
 #include <gaitkin/io/model_json.hpp>
 

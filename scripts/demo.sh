@@ -123,7 +123,7 @@ kgom=(out/kinect_markers.csv --subject "$kw/subject.json" --static out/kinect_st
       --method gom --no-heel --up +z)
 "$gk" angles --kinect-skeleton "$kw/skeleton.csv" --out out/kinect_skeleton_angles.csv 2> /dev/null
 kcols=LPelvisAngles_X,RHipAngles_X,RHipAngles_Y,RKneeAngles_X,RAnkleAngles_X,LHipAngles_X,LKneeAngles_X,LAnkleAngles_X
-# One block of columns per variant; global optimisation only when the gom module is there.
+# One block of columns per variant.
 variants=(ir gom skeleton)
 titles=(" IR markers + Plug-in-Gait" " IR markers + constraints (gom)" " Kinect skeleton (chapter 2)")
 if ! "$gk" angles "${kgom[@]}" --out out/kinect_gom_angles.csv 2> out/kinect_gom.log ||

@@ -109,6 +109,9 @@ if(GAITKIN_HAVE_CERES)
     gaitkin_add_test(test_gom_plugin_gait test_gom_plugin_gait.cpp LIBS gaitkin::gom gaitkin::io)
   endif()
 endif()
+# gom/batch.hpp without the Ceres path, linked with gaitkin::core only (no Ceres), as the gaitkin
+# command uses it.
+gaitkin_add_test(test_gom_without_ceres test_gom_without_ceres.cpp)
 
 # ---- every public header compiles and links on its own ----------------------
 # One translation unit per header (self-contained: it compiles with nothing before it, twice,
@@ -234,11 +237,9 @@ if(GAITKIN_BUILD_CLI)
   add_test(NAME cli_angles
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_angles.sh $<TARGET_FILE:gaitkin_cli>
             ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_angles)
-  if(GAITKIN_HAVE_CERES)
-    add_test(NAME cli_angles_gom
-      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_angles_gom.sh $<TARGET_FILE:gaitkin_cli>
-              ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_angles_gom)
-  endif()
+  add_test(NAME cli_angles_gom
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_angles_gom.sh $<TARGET_FILE:gaitkin_cli>
+            ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_angles_gom)
   add_test(NAME cli_plates
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plates.sh $<TARGET_FILE:gaitkin_cli>
             ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_plates)
@@ -248,16 +249,22 @@ if(GAITKIN_BUILD_CLI)
   add_test(NAME cli_parsing
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_parsing.sh $<TARGET_FILE:gaitkin_cli>
             ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_parsing)
-  # The executable does not link Ceres; the same check finds it in the gom module.
-  set(_gaitkin_cli_module "")
+  # The executable, gom path included, links no Ceres (nor anything when static); the same check
+  # finds Ceres in a program that solves with it (test_gom).
+  set(_gaitkin_ceres_user "")
   if(GAITKIN_HAVE_CERES)
-    set(_gaitkin_cli_module $<TARGET_FILE:gaitkin_cli_gom>)
+    set(_gaitkin_ceres_user $<TARGET_FILE:test_gom>)
+  endif()
+  if(GAITKIN_CLI_IS_STATIC)
+    set(_gaitkin_cli_static ON)
+  else()
+    set(_gaitkin_cli_static OFF)
   endif()
   add_test(NAME cli_no_ceres
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_no_ceres.sh $<TARGET_FILE:gaitkin_cli>
-            ${_gaitkin_cli_module})
+            ${_gaitkin_cli_static} ${_gaitkin_ceres_user})
   set_tests_properties(cli_no_ceres PROPERTIES WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  if(GAITKIN_INSTALL AND GAITKIN_HAVE_CERES)
+  if(GAITKIN_INSTALL)
     add_test(NAME cli_installed
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_installed.sh ${PROJECT_BINARY_DIR}
               ${GAITKIN_TEST_DATA_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_installed)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "gaitkin/gom/plugin_gait_model.hpp"
+#include "gaitkin/gom/residuals.hpp"  // Method::Ceres
 #include "gaitkin/io/c3d_reader.hpp"
 #include "gaitkin/io/vsk.hpp"
 

@@ -11,6 +11,7 @@ add_executable(gaitkin_cli
   manifest.cpp
   cmd_agree.cpp
   cmd_angles.cpp
+  cmd_angles_gom.cpp
   cmd_batch.cpp
   cmd_convert.cpp
   cmd_cycles.cpp
@@ -26,48 +27,52 @@ add_executable(gaitkin_cli
 # about half the CPU time of one translation unit per file (docs/performance.md).
 set_target_properties(gaitkin_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6
                                              OUTPUT_NAME gaitkin)
-# core and io only: never Ceres (gaitkin::gaitkin would bring gaitkin::gom and its libraries).
-target_link_libraries(gaitkin_cli PRIVATE gaitkin::core gaitkin::io CLI11::CLI11 SQLite::SQLite3
-                                          Threads::Threads)
+# core and io only: never Ceres. The gom path (--method gom|segment) uses the analytic and
+# per-segment solvers, whose headers do not include Ceres (only gom/residuals.hpp does, and
+# the command does not include it), so gaitkin::gom and its libraries are not linked.
 target_include_directories(gaitkin_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaitkin_project_options(gaitkin_cli)
 
-# --method gom|segment: a module the executable dlopen()s only for that path (gom_module.cpp),
-# next to the executable in the build tree, in <libdir>/gaitkin/ when installed.
-if(GAITKIN_HAVE_CERES)
-  add_library(gaitkin_cli_gom MODULE cmd_angles_gom.cpp common.cpp)
-  set_target_properties(gaitkin_cli_gom PROPERTIES
-    PREFIX "" OUTPUT_NAME gaitkin-gom
-    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-    UNITY_BUILD ON)
-  target_link_libraries(gaitkin_cli_gom PRIVATE gaitkin::core gaitkin::io gaitkin::gom)
-  target_include_directories(gaitkin_cli_gom PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gaitkin_project_options(gaitkin_cli_gom)
-
-  target_sources(gaitkin_cli PRIVATE gom_module.cpp)
-  file(RELATIVE_PATH _gaitkin_module_dir "${CMAKE_INSTALL_FULL_BINDIR}"
-       "${CMAKE_INSTALL_FULL_LIBDIR}/gaitkin")
-  target_compile_definitions(gaitkin_cli PRIVATE GAITKIN_CLI_HAVE_GOM=1
-                                                 GAITKIN_CLI_MODULE_DIR="${_gaitkin_module_dir}")
-  target_link_libraries(gaitkin_cli PRIVATE ${CMAKE_DL_LIBS})
-  # Building the command builds its module, so the tests and `gaitkin angles --method gom` work.
-  add_dependencies(gaitkin_cli gaitkin_cli_gom)
+# Linked statically where the system has the static libraries (libc, libstdc++, pugixml,
+# SQLite: Debian's -dev packages ship them): a process that loads no shared library starts in
+# half the time (docs/performance.md, "Start-up"); nothing in the command needs the loader.
+set(_gaitkin_cli_static OFF)
+if(GAITKIN_CLI_STATIC)
+  find_library(GAITKIN_PUGIXML_ARCHIVE NAMES libpugixml.a)
+  find_library(GAITKIN_SQLITE3_ARCHIVE NAMES libsqlite3.a)
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+  check_cxx_source_compiles("#include <string>\nint main(int c, char**) { return std::to_string(c).size() > 9; }"
+                            GAITKIN_CAN_LINK_STATIC)
+  unset(CMAKE_REQUIRED_LINK_OPTIONS)
+  if(GAITKIN_PUGIXML_ARCHIVE AND GAITKIN_SQLITE3_ARCHIVE AND GAITKIN_CAN_LINK_STATIC)
+    set(_gaitkin_cli_static ON)
+  else()
+    message(STATUS "gaitkin: the gaitkin command is linked dynamically (static libc, libstdc++, "
+                   "libpugixml.a or libsqlite3.a not found)")
+  endif()
 endif()
+if(_gaitkin_cli_static)
+  # The header-only targets as they are; pugixml and SQLite (whose targets name the shared
+  # libraries) as their archives, their headers being in the default include path.
+  target_link_options(gaitkin_cli PRIVATE -static)
+  target_link_libraries(gaitkin_cli PRIVATE gaitkin::core nlohmann_json::nlohmann_json
+                                            CLI11::CLI11 ${GAITKIN_PUGIXML_ARCHIVE}
+                                            ${GAITKIN_SQLITE3_ARCHIVE} Threads::Threads
+                                            ${CMAKE_DL_LIBS} m)
+else()
+  target_link_libraries(gaitkin_cli PRIVATE gaitkin::core gaitkin::io CLI11::CLI11
+                                            SQLite::SQLite3 Threads::Threads)
+endif()
+set(GAITKIN_CLI_IS_STATIC ${_gaitkin_cli_static} PARENT_SCOPE)
 
 # scripts/test.sh builds the command at -O1 (docs/performance.md, "The test run itself": half
 # its -O3 compile time); scripts/demo.sh and an install keep the build type's flags.
 if(GAITKIN_CLI_CXX_FLAGS)
   separate_arguments(_cli_flags UNIX_COMMAND "${GAITKIN_CLI_CXX_FLAGS}")
   target_compile_options(gaitkin_cli PRIVATE ${_cli_flags})
-  if(TARGET gaitkin_cli_gom)
-    target_compile_options(gaitkin_cli_gom PRIVATE ${_cli_flags})
-  endif()
 endif()
 
 if(GAITKIN_INSTALL)
   install(TARGETS gaitkin_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  if(GAITKIN_HAVE_CERES)
-    install(TARGETS gaitkin_cli_gom LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/gaitkin)
-  endif()
 endif()

@@ -1,9 +1,7 @@
 // The settings of `gaitkin angles`, as plain data: filled by the CLI11 definitions of
-// cmd_angles.cpp and handed to the gom module (cmd_angles_gom.cpp, loaded with dlopen) for
-// --method gom|segment. Both sides are built from this header by the same build.
+// cmd_angles.cpp, and read by the gom path (cmd_angles_gom.cpp) for --method gom|segment.
 #pragma once
 
-#include <cstdio>
 #include <set>
 #include <string>
 #include <utility>
@@ -11,7 +9,6 @@
 
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
-#include "gaitkin/version.hpp"
 
 namespace gaitkin::cli {
 
@@ -47,13 +44,6 @@ struct AnglesOptions {
   }
 };
 
-/// The gom module's entry point, `gaitkin_cli_gom_run`: 0 on success, else 1 (an error) or 2
-/// (a usage error) with the message in *error; it never throws.
-using GomModuleRun = int (*)(const AnglesOptions* options, const Trial* trial,
-                             const std::string* command_line, std::string* error);
-/// The gom module's `gaitkin_cli_gom_abi`: its gom_module_abi().
-using GomModuleAbi = const char* (*)();
-
 /// Global optimisation of the Plug-in-Gait lower body on one trial, as `gaitkin report
 /// --method gom` shows it: the angles by Plug-in-Gait's names, and per model marker the RMS of
 /// its residual distance (mm) over the frames where it was seen and the frame solved.
@@ -64,18 +54,5 @@ struct GomPigAngles {
   /// With AnglesOptions::smooth: how it was smoothed (one line, for the report); else empty.
   std::string smoothing;
 };
-/// The gom module's `gaitkin_cli_gom_pig`: fills *out; 0, 1 or 2 as GomModuleRun.
-using GomModulePig = int (*)(const AnglesOptions* options, const Trial* trial, GomPigAngles* out,
-                             std::string* error);
-
-/// What the executable and the gom module must agree on before one calls the other.
-inline std::string gom_module_abi() {
-  char buf[128];
-  std::snprintf(buf, sizeof buf,
-                "gaitkin %s options %zu trial %zu string %zu table %zu gom-pig %zu",
-                version_string(), sizeof(AnglesOptions), sizeof(Trial), sizeof(std::string),
-                sizeof(Table), sizeof(GomPigAngles));
-  return buf;
-}
 
 }  // namespace gaitkin::cli

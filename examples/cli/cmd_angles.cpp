@@ -1,8 +1,8 @@
 // gaitkin angles TRIAL: Plug-in-Gait angles and joint centres of a trial (C3D, TRC or CSV),
 // written as CSV: frame, time, the twelve lower-body angles <name>_X,_Y,_Z (deg), then LHJC ...
 // RAJC _X,_Y,_Z (mm); --body full and --segments add the upper body and the segments. A thin layer
-// over include/gaitkin/pig/ (gaitkin/pig.hpp); --method gom|segment runs in the gom module
-// (cmd_angles_gom.cpp), loaded only then.
+// over include/gaitkin/pig/ (gaitkin/pig.hpp); --method gom|segment is global optimisation
+// (cmd_angles_gom.cpp).
 #include <unistd.h>
 
 #include <algorithm>
@@ -229,10 +229,6 @@ int run_angles(AnglesOptions a) {
         "--body and --segments go with --method pig (the gom model is the lower "
         "body's joints only)");
   if (gom) {
-#ifndef GAITKIN_CLI_HAVE_GOM
-    throw UsageError("--method " + a.method +
-                     " needs gaitkin built with Ceres (gaitkin::gom was not found)");
-#endif
     check_gom_options(a);
   } else {
     refuse_given(a,
@@ -247,9 +243,7 @@ int run_angles(AnglesOptions a) {
   steps.cutoff_hz = a.cutoff_hz;
   steps.order = a.order;
   process_markers(trial, steps, "angles");
-#ifdef GAITKIN_CLI_HAVE_GOM
-  if (gom) return run_angles_gom_module(a, trial);
-#endif
+  if (gom) return run_angles_gom(a, trial);
   const SubjectMeasurements m = angles_subject(a, trial).measurements;
   const PigModel model(m);
   report_defaults(model);
@@ -387,7 +381,7 @@ Command add_angles(CLI::App& app) {
   add_fill_gaps(sub, o->fill_gaps, markers);
   add_lowpass(sub, o->cutoff_hz, o->order, false, markers);
 
-  const std::string model = "Model ([model] in --config; gom and segment need Ceres)";
+  const std::string model = "Model ([model] in --config)";
   sub->add_option("--method", o->method,
                   "Plug-in-Gait (default), global optimisation with joint constraints (gom; Lu &\n"
                   "O'Connor 1999) or segment by segment without joints (segment)")

@@ -2,9 +2,9 @@
 // O'Connor 1999) or the unconstrained per-segment baseline (include/gaitkin/gom/), either of a
 // user's chain model (--model MODEL.json: the model's joint coordinates are written) or of the
 // Plug-in-Gait lower body calibrated from --static (Plug-in-Gait's output columns are written).
-// Built only when Ceres was found, as the module gaitkin-gom.so that the gaitkin executable
-// loads for --method gom|segment (gom_module.cpp): the executable itself does not link Ceres.
-// The executable has parsed and checked the options and read (and pre-processed) TRIAL.
+// Neither solver needs Ceres (only gom/residuals.hpp, the Ceres path, includes it; this file
+// does not), so the command links no Ceres library (docs/architecture.md). The subcommand has
+// parsed and checked the options and read (and pre-processed) TRIAL.
 #include <unistd.h>
 
 #include <algorithm>
@@ -119,6 +119,8 @@ gom::TrialResult solve_or_smooth(const gom::Model& model, const Trial& trial,
   return r;
 }
 
+}  // namespace
+
 int run_angles_gom(const AnglesOptions& a, const Trial& trial) {
   const std::string& trial_path = a.trial;
   const std::string& out_path = a.out;
@@ -227,49 +229,4 @@ GomPigAngles gom_pig_angles(const AnglesOptions& a, const Trial& trial) {
   return out;
 }
 
-}  // namespace
 }  // namespace gaitkin::cli
-
-// The module's three entry points (the only symbols it exports), looked up by gom_module.cpp.
-extern "C" __attribute__((visibility("default"))) const char* gaitkin_cli_gom_abi() {
-  static const std::string abi = gaitkin::cli::gom_module_abi();
-  return abi.c_str();
-}
-
-namespace {
-// An entry point's body behind the module boundary, which no exception may cross: 0, or 2
-// for a usage error and 1 for any other, with the message in *error.
-template <typename Body>
-int guarded(std::string* error, Body&& body) {
-  try {
-    return body();
-  } catch (const gaitkin::cli::UsageError& e) {
-    *error = e.what();
-    return 2;
-  } catch (const std::exception& e) {
-    *error = e.what();
-    return 1;
-  } catch (...) {
-    *error = "unknown error in the gom module";
-    return 1;
-  }
-}
-}  // namespace
-
-extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_run(
-    const gaitkin::cli::AnglesOptions* options, const gaitkin::Trial* trial,
-    const std::string* command_line, std::string* error) {
-  return guarded(error, [&] {
-    gaitkin::cli::set_command_line(*command_line);
-    return gaitkin::cli::run_angles_gom(*options, *trial);
-  });
-}
-
-extern "C" __attribute__((visibility("default"))) int gaitkin_cli_gom_pig(
-    const gaitkin::cli::AnglesOptions* options, const gaitkin::Trial* trial,
-    gaitkin::cli::GomPigAngles* out, std::string* error) {
-  return guarded(error, [&] {
-    *out = gaitkin::cli::gom_pig_angles(*options, *trial);
-    return 0;
-  });
-}

@@ -353,7 +353,6 @@ void run_pipeline(const BatchOptions& o, TrialResult& r, const std::vector<std::
   po.kinetics = o.kinetics;
   PigTrialResult pig;
   if (o.method == "gom") {
-#ifdef GAITKIN_CLI_HAVE_GOM
     // The Plug-in-Gait lower body by global optimisation, calibrated on the row's static trial
     // (as `gaitkin angles --method gom [--smooth]`; a row without one fails).
     AnglesOptions a = angles_options_of(r.row.trial, po);
@@ -361,14 +360,11 @@ void run_pipeline(const BatchOptions& o, TrialResult& r, const std::vector<std::
     a.smooth = o.smooth;
     if (a.static_path.empty())
       throw InvalidArgument("--method gom needs the row's static trial (the static column)");
-    GomPigAngles g = gom_pig_angles_module(a, trial);
+    GomPigAngles g = gom_pig_angles(a, trial);
     pig.table = std::move(g.table);
     if (g.unsolved_frames)
       r.warnings.push_back(std::to_string(g.unsolved_frames) +
                            " frames unsolved (too few markers): NaN");
-#else
-    throw UsageError("--method gom needs gaitkin built with Ceres (gaitkin::gom was not found)");
-#endif
   } else {
     pig = pig_of_trial(r.row.trial, trial, po, &r.warnings);
   }
@@ -632,11 +628,6 @@ int run_batch(BatchOptions o) {
           "--kinetics goes with --method pig (the kinetics use Plug-in-Gait's segments)");
     if (o.body != "lower")
       throw UsageError("--body full goes with --method pig (the gom model is the lower body)");
-#ifdef GAITKIN_CLI_HAVE_GOM
-    load_gom_module();
-#else
-    throw UsageError("--method gom needs gaitkin built with Ceres (gaitkin::gom was not found)");
-#endif
   }
   if (!o.shard.empty()) {
     const auto slash = o.shard.find('/');

@@ -65,10 +65,6 @@ int run_report(const ReportOptions& o) {
       throw UsageError("--smooth goes with --method gom (the smoother solves the joints' chain)");
     check_smooth_value(o.smooth);
   }
-#ifndef GAITKIN_CLI_HAVE_GOM
-  if (gom)
-    throw UsageError("--method gom needs gaitkin built with Ceres (gaitkin::gom was not found)");
-#endif
   io::ReportData d;
   d.title = o.title;
   d.subject = o.anonymise ? "(anonymised)" : o.subject;
@@ -114,22 +110,19 @@ int run_report(const ReportOptions& o) {
     po.body = PigBody::Full;
     po.kinetics = o.kinetics;
     PigTrialResult r;
-#ifdef GAITKIN_CLI_HAVE_GOM
     if (gom) {
       AnglesOptions a = angles_options_of(path, po);
       a.method = "gom";
       a.threads = o.threads;
       a.smooth = o.smooth;
-      GomPigAngles g = gom_pig_angles_module(a, trial);
+      GomPigAngles g = gom_pig_angles(a, trial);
       r.table = std::move(g.table);
       if (!g.smoothing.empty()) rt.notes.push_back(g.smoothing);
       rt.marker_residual_rms_mm = std::move(g.marker_rms_mm);
       if (g.unsolved_frames)
         rt.notes.push_back(std::to_string(g.unsolved_frames) +
                            " frames unsolved (too few markers)");
-    } else
-#endif
-    {
+    } else {
       r = pig_of_trial(path, trial, po, &rt.notes);
     }
     std::vector<std::size_t> cols, lower;

@@ -1,5 +1,5 @@
-// The subcommands of the gaitkin command, one file each (cmd_<name>.cpp), and the code that
-// the executable and the gom module (cmd_angles_gom.cpp) share (common.cpp).
+// The subcommands of the gaitkin command, one file each (cmd_<name>.cpp), and the code they
+// share (common.cpp).
 #pragma once
 
 #include <filesystem>
@@ -76,7 +76,7 @@ PigTrialResult pig_of_trial(const std::string& path, const Trial& trial,
                             const PigOfTrialOptions& options,
                             std::vector<std::string>* warnings = nullptr);
 /// The `gaitkin angles` options of `options` for the trial at `path` (subject, static trial,
-/// prefix, vertical): what pig_of_trial() runs, and what report and batch give the gom module.
+/// prefix, vertical): what pig_of_trial() runs, and what report and batch give the gom path.
 AnglesOptions angles_options_of(const std::string& path, const PigOfTrialOptions& options);
 
 /// A trial's gait events as `cycles`, `batch` and `norms build` take them: the stored ones,
@@ -108,18 +108,15 @@ std::string resolve_path(const std::string& p, const std::filesystem::path& base
 /// empty column name, a row with more cells than the header, an empty trial cell).
 std::vector<ManifestRow> read_manifest(const std::string& path);
 
-/// `gaitkin angles TRIAL --method gom|segment`: loads the gom module and runs it on the
-/// (pre-processed) trial (gom_module.cpp).
-int run_angles_gom_module(const AnglesOptions& o, const Trial& trial);
-/// Global optimisation of the Plug-in-Gait lower body (`--method gom` of `gaitkin report`):
-/// loads the gom module and runs its `gaitkin_cli_gom_pig` (gom_module.cpp); `o` needs
-/// --static (and the subject), as `gaitkin angles --method gom`.
-GomPigAngles gom_pig_angles_module(const AnglesOptions& o, const Trial& trial);
-/// Loads the gom module now, or throws saying why it cannot (gom_module.cpp): `gaitkin batch
-/// --method gom` does it before its threads start, which then only look its symbols up.
-void load_gom_module();
+// ---- cmd_angles_gom.cpp: the gom path (no Ceres: the analytic and per-segment solvers) ------
 
-// ---- common.cpp: compiled into the executable and into the gom module ----------------------
+/// `gaitkin angles TRIAL --method gom|segment` on the (pre-processed) trial.
+int run_angles_gom(const AnglesOptions& o, const Trial& trial);
+/// Global optimisation of the Plug-in-Gait lower body (`--method gom` of `gaitkin report` and
+/// `gaitkin batch`); `o` needs --static (and the subject), as `gaitkin angles --method gom`.
+GomPigAngles gom_pig_angles(const AnglesOptions& o, const Trial& trial);
+
+// ---- common.cpp --------------------------------------------------------------------------
 
 /// The subject of `gaitkin angles`: --subject, else TRIAL's PROCESSING group; with --static,
 /// the static calibration run, reported on stderr (unless `quiet`) and applied.
@@ -162,7 +159,7 @@ void report_upper_defaults(const PigModel& model);
 
 /// The command line as one string, for the GAITKIN group of files gaitkin writes.
 std::string command_line();
-/// Set by main() (and by the gom module from what the executable hands it).
-void set_command_line(const std::string& line);
+/// Set by main() from its arguments.
+void set_command_arguments(int argc, char** argv);
 
 }  // namespace gaitkin::cli

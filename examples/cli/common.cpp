@@ -1,7 +1,6 @@
-// Code that both the gaitkin executable and its gom module (cmd_angles_gom.cpp) need: the
-// subject and static calibration of `gaitkin angles`, its reports and its writer, and the
-// command line stored in the files gaitkin writes. Compiled into both (the module has no access
-// to the executable's symbols).
+// Code that the subcommands share, the gom path (cmd_angles_gom.cpp) among them: the subject
+// and static calibration of `gaitkin angles`, its reports and its writer, and the command line
+// stored in the files gaitkin writes.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -21,9 +20,9 @@
 namespace gaitkin::cli {
 namespace {
 
-std::string& stored_command_line() {
-  static std::string line;
-  return line;
+std::vector<std::string>& stored_arguments() {
+  static std::vector<std::string> args;
+  return args;
 }
 
 // The C3D point kind of an output column group, by Vicon's names: angles, forces
@@ -77,8 +76,12 @@ Trial trial_with_outputs(const Trial& trial, const Table& t) {
 
 }  // namespace
 
-std::string command_line() { return stored_command_line(); }
-void set_command_line(const std::string& line) { stored_command_line() = line; }
+std::string command_line() {
+  std::string line;
+  for (const std::string& a : stored_arguments()) line += (line.empty() ? "" : " ") + a;
+  return line;
+}
+void set_command_arguments(int argc, char** argv) { stored_arguments().assign(argv, argv + argc); }
 
 std::string marker_prefix(const AnglesOptions& o, const Trial& trial) {
   if (o.given.count("--prefix")) return o.prefix;

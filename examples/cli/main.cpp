@@ -42,9 +42,7 @@ int usage_error(const CLI::App& app, const std::string& what, bool top_level = f
 
 int main(int argc, char** argv) {
   using namespace gaitkin::cli;
-  std::string line;
-  for (int i = 0; i < argc; ++i) line += (i ? " " : "") + std::string(argv[i]);
-  set_command_line(line);
+  set_command_arguments(argc, argv);
 
   CLI::App app;
   setup_main_app(app);

@@ -1,5 +1,5 @@
-// The usage error of the gaitkin command, shared by the executable and the gom module (which
-// does not include CLI11).
+// The usage error of the gaitkin command, for the code that does not include CLI11 (the gom
+// path, common.cpp).
 #pragma once
 
 #include <stdexcept>

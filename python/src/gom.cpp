@@ -17,6 +17,7 @@
 #include "bindings.hpp"
 #include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
+#include "gaitkin/gom/residuals.hpp"  // method="ceres"
 #include "gaitkin/gom/smooth.hpp"
 #include "gaitkin/io/model_json.hpp"
 #include "gaitkin/pig.hpp"

@@ -21,19 +21,32 @@
 #include <thread>
 #include <vector>
 
+#include "gaitkin/error.hpp"
 #include "gaitkin/gom/data.hpp"
 #include "gaitkin/gom/model.hpp"
-#include "gaitkin/gom/residuals.hpp"
 #include "gaitkin/gom/solve.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin::gom {
 
+namespace detail {
+/// The per-frame solver of Method::Ceres, solve_frame_ceres(): gom/residuals.hpp sets it when a
+/// program includes it, so that only a program that includes that header (or gaitkin/gom.hpp)
+/// compiles and links Ceres; every other includer of this header solves without it.
+using CeresFrameSolver = FrameSummary (*)(const Model&, Data&, const double*, double*,
+                                          const CeresOptions&);
+inline CeresFrameSolver& ceres_frame_solver() {
+  static CeresFrameSolver solver = nullptr;
+  return solver;
+}
+}  // namespace detail
+
 /// Which per-frame solver a batch uses.
 enum class Method {
   Analytic,  ///< solve_frame(): analytic Jacobian, hand-written Levenberg-Marquardt (fast)
-  Ceres,     ///< solve_frame_ceres(): one ceres::Problem per frame (robust losses, bounds)
+  Ceres,     ///< solve_frame_ceres(): one ceres::Problem per frame (robust losses, bounds);
+             ///< needs gaitkin/gom/residuals.hpp (or gaitkin/gom.hpp) included in the program
   Segment    ///< solve_frame_segments(): the unconstrained per-segment baseline, no joints
 };
 
@@ -137,6 +150,11 @@ inline TrialResult solve_frames(const Model& model, const std::vector<double>& m
     gaitkin::detail::throw_expected("BatchOptions::chunk_frames", "> 0", 0);
   if (opt.threads < 0)
     gaitkin::detail::throw_expected("BatchOptions::threads", ">= 0", opt.threads);
+  const detail::CeresFrameSolver ceres_solve = detail::ceres_frame_solver();
+  if (opt.method == Method::Ceres && !ceres_solve)
+    throw InvalidArgument(
+        "BatchOptions::method: expected Method::Analytic or Method::Segment in a program that "
+        "does not include gaitkin/gom/residuals.hpp (the Ceres path), got Method::Ceres");
   if (!initial_q.empty())
     gaitkin::detail::check_size("solve_frames initial_q (frames x coordinates)",
                                 frame_count * static_cast<std::size_t>(model.dof_count()),
@@ -181,7 +199,7 @@ inline TrialResult solve_frames(const Model& model, const std::vector<double>& m
           else
             cold_start(model, d, m, q);
           r.frames[f] = opt.method == Method::Analytic ? solve_frame(model, d, m, q, opt.solver)
-                        : opt.method == Method::Ceres  ? solve_frame_ceres(model, d, m, q, ceres)
+                        : opt.method == Method::Ceres  ? ceres_solve(model, d, m, q, ceres)
                                                        : solve_frame_segments(model, d, m, q);
           std::copy(d.poses.begin(), d.poses.end(), r.poses.begin() + f * r.segment_count);
           for (std::size_t k = 0; k < r.marker_count; ++k) {

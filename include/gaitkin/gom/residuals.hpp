@@ -18,6 +18,7 @@
 #include <memory>
 #include <vector>
 
+#include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/data.hpp"
 #include "gaitkin/gom/model.hpp"
 #include "gaitkin/gom/solve.hpp"
@@ -144,19 +145,6 @@ inline ceres::CostFunction* make_frame_cost(const FrameResidual& f) {
   return c;
 }
 
-/// A robust loss on each marker's squared distance (ceres::HuberLoss, ceres::CauchyLoss).
-enum class RobustLoss { None, Huber, Cauchy };
-
-/// Options of the Ceres path: the stopping rules of SolverOptions, a robust loss with its scale
-/// (mm: distances beyond it are down-weighted) and optional bounds on q (empty = none; NaN or
-/// infinite entries = no bound on that coordinate; angles in radians).
-struct CeresOptions {
-  SolverOptions solver;
-  RobustLoss loss = RobustLoss::None;
-  double loss_scale_mm = 10.0;
-  std::vector<double> lower, upper;
-};
-
 /// Solves one frame with Ceres (see the file comment): same inputs, outputs and
 /// TooFewMarkers rule as solve_frame(); d.poses receives the poses at the solution. The cost is
 /// Ceres's final cost (with a robust loss, the robustified one); rms_mm is the plain RMS.
@@ -225,5 +213,14 @@ inline FrameSummary solve_frame_ceres(const Model& model, Data& d, const double*
   out.rms_mm = std::sqrt(sq / std::max(out.markers_used, 1));
   return out;
 }
+
+namespace detail {
+/// Method::Ceres of solve_frames() (gom/batch.hpp) is this header's solve_frame_ceres(): set
+/// before main() in every program that includes this header.
+inline const bool ceres_frame_solver_set = [] {
+  ceres_frame_solver() = &solve_frame_ceres;
+  return true;
+}();
+}  // namespace detail
 
 }  // namespace gaitkin::gom

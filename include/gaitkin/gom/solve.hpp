@@ -72,6 +72,20 @@ struct SolverOptions {
   double min_relative_decrease = 1e-3;  ///< step accepted when actual / predicted > this
 };
 
+/// A robust loss on each marker's squared distance (ceres::HuberLoss, ceres::CauchyLoss).
+enum class RobustLoss { None, Huber, Cauchy };
+
+/// Options of the Ceres path (solve_frame_ceres() in gom/residuals.hpp, which alone needs Ceres):
+/// the stopping rules of SolverOptions, a robust loss with its scale (mm: distances beyond it are
+/// down-weighted) and optional bounds on q (empty = none; NaN or infinite entries = no bound on
+/// that coordinate; angles in radians).
+struct CeresOptions {
+  SolverOptions solver;
+  RobustLoss loss = RobustLoss::None;
+  double loss_scale_mm = 10.0;
+  std::vector<double> lower, upper;
+};
+
 /// What a frame's solve gives besides q and the poses (in gom::Data).
 struct FrameSummary {
   double cost = std::numeric_limits<double>::quiet_NaN();    ///< final cost, mm^2
