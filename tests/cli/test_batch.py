@@ -201,12 +201,14 @@ def test_a_killed_batch_resumes_to_the_same_database(tmp_path):
 
 def shard_of(path, n):
     """The shard index gaitkin batch gives a trial path (docs/batch.md): FNV-1a 64 over the
-    path's bytes and a closing zero, 8-byte little-endian words first, then byte by byte, then
-    MurmurHash3's 64-bit finaliser, modulo n."""
-    b, h, i = str(path).encode() + b"\0", 14695981039346656037, 0
+    path's bytes (8-byte little-endian words first, then the rest byte by byte), then over one
+    closing zero byte, then MurmurHash3's 64-bit finaliser, modulo n. (Until 2026-12-24 this
+    copy took the zero into the last word when the path's length was 7 mod 8, and disagreed
+    with the command on such paths: the test failed for some pytest temporary folders.)"""
+    b, h = str(path).encode(), 14695981039346656037
     for i in range(0, len(b) - len(b) % 8, 8):
         h = ((h ^ int.from_bytes(b[i:i + 8], "little")) * 1099511628211) % 2**64
-    for c in b[len(b) - len(b) % 8:]:
+    for c in b[len(b) - len(b) % 8:] + b"\0":
         h = ((h ^ c) * 1099511628211) % 2**64
     for m in (0xff51afd7ed558ccd, 0xc4ceb9fe1a85ec53):
         h = ((h ^ (h >> 33)) * m) % 2**64
