@@ -2,7 +2,9 @@
 // its own file (cmd_<name>.cpp) and adds itself with its options (the shared ones come from
 // cli.hpp). Errors print one line on stderr: exit 2 for a usage error (whatever CLI11's own
 // exit code), 1 for anything else; --help and --version print on stdout and exit 0.
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,6 +13,12 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "gaitkin/version.hpp"
+
+#if defined(__linux__) && defined(__GLIBC__)
+#include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
 
 namespace {
 
@@ -38,10 +46,41 @@ int usage_error(const CLI::App& app, const std::string& what, bool top_level = f
   return 2;
 }
 
+// The heap in transparent huge pages (Linux with glibc, where the kernel gives them on
+// madvise()): a trial's arrays are a few MB (Movement_trial.c3d: 3.4 MB of positions and
+// analog samples) that a fresh process would otherwise fault in 4 KiB at a time, which was most
+// of `gaitkin info`'s time (docs/performance.md, "Start-up"). Blocks up to glibc's largest mmap
+// threshold (32 MB) come from the main heap, which grows 16 MB at a time and is not trimmed
+// below 64 MB; the heap from the next 2 MB boundary on is marked MADV_HUGEPAGE, and the few KB
+// below that boundary are taken once (never touched beyond its first page), so the trial's
+// arrays start above it. Where the kernel gives no huge page, this changes nothing.
+void* heap_below_boundary = nullptr;  // kept for the process's life
+void heap_in_huge_pages() {
+#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
+  if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 64 << 20) ||
+      !mallopt(M_TOP_PAD, 16 << 20))
+    return;
+  void* volatile grow = std::malloc(4 << 20);  // grows the heap by it and the pad (volatile:
+  std::free(grow);                             // the pair is not elided); freed into its top
+  void* probe = std::malloc(16);
+  const auto here = reinterpret_cast<std::uintptr_t>(probe);
+  std::free(probe);
+  const std::uintptr_t lo = (here + huge - 1) & ~(huge - 1);
+  const std::uintptr_t hi = reinterpret_cast<std::uintptr_t>(::sbrk(0)) & ~(huge - 1);
+  if (hi < lo + huge) return;
+  // Marked before the block below is taken: taking it writes the heap's top header at the
+  // boundary, and a 2 MB range with a 4 KiB page in it gets no huge page.
+  if (::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) != 0) return;
+  if (lo - here > 64) heap_below_boundary = std::malloc(lo - here - 32);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace gaitkin::cli;
+  heap_in_huge_pages();
   set_command_arguments(argc, argv);
 
   CLI::App app;
