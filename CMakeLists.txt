@@ -33,7 +33,7 @@ option(GAITKIN_BUILD_PYTHON
 set(GAITKIN_PYTHON_CXX_FLAGS "" CACHE STRING
     "Extra compile options for the Python extension only (scripts/test.sh: -O1)")
 set(GAITKIN_CLI_CXX_FLAGS "" CACHE STRING
-    "Extra compile options for the gaitkin command and its gom module only, after the build type's (scripts/test.sh: -O1; scripts/demo.sh clears it)")
+    "Extra compile options for the gaitkin command only, after the build type's (scripts/test.sh: -O1; scripts/demo.sh clears it)")
 option(GAITKIN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 option(GAITKIN_HEADER_CHECK "Compile every public header in a translation unit of its own" ${GAITKIN_IS_TOP_LEVEL})
 option(GAITKIN_WERROR "Treat warnings as errors on gaitkin's own targets" ${GAITKIN_IS_TOP_LEVEL})

@@ -70,7 +70,8 @@ if "$gk" angles "$data/Movement_trial.c3d" --subject "$data/Test.vsk" --static "
   awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
            $1 ~ /(Hip|Knee|Ankle)Angles_X/ { printf "  %-16s %6.2f\n", $1, $c }' out/agreement_gom_with_vicon.csv
 else
-  echo "(skipped: $(tail -1 out/angles_gom.log))"
+  echo "demo.sh: global optimisation failed: $(tail -1 out/angles_gom.log)" >&2
+  exit 1
 fi
 echo
 echo "== how far from level walking: norms from sample_03's two walking trials (Vicon's angles),"
@@ -128,9 +129,8 @@ variants=(ir gom skeleton)
 titles=(" IR markers + Plug-in-Gait" " IR markers + constraints (gom)" " Kinect skeleton (chapter 2)")
 if ! "$gk" angles "${kgom[@]}" --out out/kinect_gom_angles.csv 2> out/kinect_gom.log ||
    ! "$gk" angles "${kgom[@]}" --smooth --out out/kinect_gom_smooth_angles.csv 2> out/kinect_gom_smooth.log; then
-  echo "(global optimisation skipped: $(tail -1 out/kinect_gom.log))"
-  variants=(ir skeleton)
-  titles=("${titles[0]}" "${titles[2]}")
+  echo "demo.sh: global optimisation of the IR markers failed: $(tail -1 out/kinect_gom.log) $(tail -1 out/kinect_gom_smooth.log)" >&2
+  exit 1
 fi
 files=()
 for v in "${variants[@]}" $([ ${#variants[@]} -eq 3 ] && echo gom_smooth); do

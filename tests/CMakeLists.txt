@@ -134,8 +134,9 @@ if(GAITKIN_HEADER_CHECK)
   set(_core_includes "")
   foreach(_h IN LISTS _headers)
     string(MAKE_C_IDENTIFIER "${_h}" _id)
-    # gom/ headers need Ceres; skip them when it was not found.
-    if(_h MATCHES "^gaitkin/gom[/.]" AND NOT GAITKIN_HAVE_CERES)
+    # The Ceres path (gom/residuals.hpp, and gom.hpp which includes it) needs Ceres; skip it
+    # when Ceres was not found (the other gom headers compile without it).
+    if(_h MATCHES "^gaitkin/gom(/residuals)?\\.hpp$" AND NOT GAITKIN_HAVE_CERES)
       continue()
     endif()
     # The core's folder umbrellas: gaitkin.hpp includes all four, and each header they list has

@@ -33,17 +33,19 @@ set_target_properties(gaitkin_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SI
 target_include_directories(gaitkin_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaitkin_project_options(gaitkin_cli)
 
-# Linked statically where the system has the static libraries (libc, libstdc++, pugixml,
-# SQLite: Debian's -dev packages ship them): a process that loads no shared library starts in
+# Linked statically (as a static PIE) where the system has the static libraries (libc,
+# libstdc++, pugixml, SQLite: Debian's -dev packages ship them): a process that loads no shared library starts in
 # half the time (docs/performance.md, "Start-up"); nothing in the command needs the loader.
 set(_gaitkin_cli_static OFF)
 if(GAITKIN_CLI_STATIC)
   find_library(GAITKIN_PUGIXML_ARCHIVE NAMES libpugixml.a)
   find_library(GAITKIN_SQLITE3_ARCHIVE NAMES libsqlite3.a)
   include(CheckCXXSourceCompiles)
-  set(CMAKE_REQUIRED_LINK_OPTIONS -static)
+  set(CMAKE_REQUIRED_FLAGS -fPIE)
+  set(CMAKE_REQUIRED_LINK_OPTIONS -static-pie)
   check_cxx_source_compiles("#include <string>\nint main(int c, char**) { return std::to_string(c).size() > 9; }"
                             GAITKIN_CAN_LINK_STATIC)
+  unset(CMAKE_REQUIRED_FLAGS)
   unset(CMAKE_REQUIRED_LINK_OPTIONS)
   if(GAITKIN_PUGIXML_ARCHIVE AND GAITKIN_SQLITE3_ARCHIVE AND GAITKIN_CAN_LINK_STATIC)
     set(_gaitkin_cli_static ON)
@@ -55,7 +57,10 @@ endif()
 if(_gaitkin_cli_static)
   # The header-only targets as they are; pugixml and SQLite (whose targets name the shared
   # libraries) as their archives, their headers being in the default include path.
-  target_link_options(gaitkin_cli PRIVATE -static)
+  # -static-pie: a static executable that keeps address-space layout randomisation (the
+  # command reads untrusted files); Debian's libraries are built position-independent.
+  set_target_properties(gaitkin_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_options(gaitkin_cli PRIVATE -static-pie)
   target_link_libraries(gaitkin_cli PRIVATE gaitkin::core nlohmann_json::nlohmann_json
                                             CLI11::CLI11 ${GAITKIN_PUGIXML_ARCHIVE}
                                             ${GAITKIN_SQLITE3_ARCHIVE} Threads::Threads

@@ -51,9 +51,11 @@ int usage_error(const CLI::App& app, const std::string& what, bool top_level = f
 // analog samples) that a fresh process would otherwise fault in 4 KiB at a time, which was most
 // of `gaitkin info`'s time (docs/performance.md, "Start-up"). Blocks up to glibc's largest mmap
 // threshold (32 MB) come from the main heap, which grows 16 MB at a time and is not trimmed
-// below 64 MB; the heap from the next 2 MB boundary on is marked MADV_HUGEPAGE, and the few KB
-// below that boundary are taken once (never touched beyond its first page), so the trial's
-// arrays start above it. Where the kernel gives no huge page, this changes nothing.
+// below 64 MB (for every arena: `batch`'s workers may keep that much freed memory each); the
+// heap from the next 2 MB boundary on is marked MADV_HUGEPAGE, and the address space below that
+// boundary (up to 2 MB, never touched beyond its first page) is taken once, so the trial's
+// arrays start above it. Where the kernel gives no huge page, this changes nothing; where the
+// heap did not grow by brk (the probe outside the new break), nothing is marked.
 void* heap_below_boundary = nullptr;  // kept for the process's life
 void heap_in_huge_pages() {
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
@@ -61,18 +63,24 @@ void heap_in_huge_pages() {
   if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 64 << 20) ||
       !mallopt(M_TOP_PAD, 16 << 20))
     return;
+  const auto old_break = reinterpret_cast<std::uintptr_t>(::sbrk(0));
   void* volatile grow = std::malloc(4 << 20);  // grows the heap by it and the pad (volatile:
   std::free(grow);                             // the pair is not elided); freed into its top
+  // Where the heap's free top now starts: a block taken there and given back at the end.
   void* probe = std::malloc(16);
   const auto here = reinterpret_cast<std::uintptr_t>(probe);
-  std::free(probe);
+  const auto new_break = reinterpret_cast<std::uintptr_t>(::sbrk(0));
   const std::uintptr_t lo = (here + huge - 1) & ~(huge - 1);
-  const std::uintptr_t hi = reinterpret_cast<std::uintptr_t>(::sbrk(0)) & ~(huge - 1);
-  if (hi < lo + huge) return;
-  // Marked before the block below is taken: taking it writes the heap's top header at the
-  // boundary, and a 2 MB range with a 4 KiB page in it gets no huge page.
-  if (::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) != 0) return;
-  if (lo - here > 64) heap_below_boundary = std::malloc(lo - here - 32);
+  const std::uintptr_t hi = new_break & ~(huge - 1);
+  // The probe must be the top of the brk heap grown above (a few hundred KB of its old top may
+  // lie below the old break), with a whole huge page above the boundary; else nothing is
+  // marked. Marked before the block below the boundary is taken: taking it writes the heap's
+  // top header at the boundary, and a 2 MB range with a 4 KiB page in it gets no huge page.
+  const bool grown = new_break >= old_break + (4u << 20) && here + (16u << 20) >= old_break &&
+                     here < new_break && hi >= lo + huge;
+  const bool marked = grown && ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) == 0;
+  std::free(probe);
+  if (marked && lo - here > 64) heap_below_boundary = std::malloc(lo - here - 32);
 #endif
 }
 

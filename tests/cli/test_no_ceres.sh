@@ -18,6 +18,7 @@ needed() { readelf -d "$1" 2>/dev/null | grep NEEDED; }
 ceres_symbols() { nm -C "$1" 2>/dev/null | grep -c "ceres::"; }
 
 check "readelf reads the executable" 'readelf -h "$gk" > /dev/null'
+check "nm reads its symbols (not stripped: the ceres:: check below means something)" 'nm -C "$gk" 2>/dev/null | grep -q "gaitkin::cli::"'
 if [ "$static" = ON ]; then
   check "the executable is static: no program interpreter, no DT_NEEDED entry" '! readelf -l "$gk" | grep -q "program interpreter" && [ -z "$(needed "$gk")" ]'
 else
