@@ -133,7 +133,7 @@ if ! "$gk" angles "${kgom[@]}" --out out/kinect_gom_angles.csv 2> out/kinect_gom
   exit 1
 fi
 files=()
-for v in "${variants[@]}" $([ ${#variants[@]} -eq 3 ] && echo gom_smooth); do
+for v in "${variants[@]}" gom_smooth; do
   "$gk" agree out/kinect_truth_angles.csv "out/kinect_${v}_angles.csv" --columns "$kcols" --format csv \
     > "out/kinect_agreement_$v.csv"
 done
@@ -148,11 +148,9 @@ paste -d, "${files[@]}" | awk -F, -v nb=${#files[@]} 'NR > 1 && $1 != "average" 
   printf "%-15s", $1
   for (b = 0; b < nb; b++) { o = 18 * b; printf "|%7.3f %6.3f %8.3f %6.2f ", $(o + 3), $(o + 6), $(o + 9), $(o + 15) }
   printf "\n" }'
-if [ ${#variants[@]} -eq 3 ]; then
-  mean_rmse() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
-                         $1 == "average" { printf "%.2f", $c; exit }' "$1"; }
-  echo "gom with --smooth (the whole walk at once, docs/gom.md): mean RMSE $(mean_rmse out/kinect_agreement_gom_smooth.csv) deg, per frame $(mean_rmse out/kinect_agreement_gom.csv) deg"
-fi
+mean_rmse() { awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "rmse") c = i; next }
+                       $1 == "average" { printf "%.2f", $c; exit }' "$1"; }
+echo "gom with --smooth (the whole walk at once, docs/gom.md): mean RMSE $(mean_rmse out/kinect_agreement_gom_smooth.csv) deg, per frame $(mean_rmse out/kinect_agreement_gom.csv) deg"
 echo "(degrees; r undefined where the rendered angle is constant; pelvis tilt rests on SACR"
 echo " estimated from the skeleton's SpineBase, as in the thesis)"
 echo
