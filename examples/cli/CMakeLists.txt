@@ -40,18 +40,36 @@ set(_gaitkin_cli_static OFF)
 if(GAITKIN_CLI_STATIC)
   find_library(GAITKIN_PUGIXML_ARCHIVE NAMES libpugixml.a)
   find_library(GAITKIN_SQLITE3_ARCHIVE NAMES libsqlite3.a)
-  include(CheckCXXSourceCompiles)
-  set(CMAKE_REQUIRED_FLAGS -fPIE)
-  set(CMAKE_REQUIRED_LINK_OPTIONS -static-pie)
-  check_cxx_source_compiles("#include <string>\nint main(int c, char**) { return std::to_string(c).size() > 9; }"
-                            GAITKIN_CAN_LINK_STATIC)
-  unset(CMAKE_REQUIRED_FLAGS)
-  unset(CMAKE_REQUIRED_LINK_OPTIONS)
-  if(GAITKIN_PUGIXML_ARCHIVE AND GAITKIN_SQLITE3_ARCHIVE AND GAITKIN_CAN_LINK_STATIC)
+  # The probe links what the command links (both archives, a thread), as the command does, so
+  # that an archive built without position-independent code falls back too.
+  if(GAITKIN_PUGIXML_ARCHIVE AND GAITKIN_SQLITE3_ARCHIVE)
+    include(CheckCXXSourceCompiles)
+    set(CMAKE_REQUIRED_FLAGS -fPIE)
+    set(CMAKE_REQUIRED_LINK_OPTIONS -static-pie)
+    set(CMAKE_REQUIRED_LIBRARIES ${GAITKIN_PUGIXML_ARCHIVE} ${GAITKIN_SQLITE3_ARCHIVE}
+                                 Threads::Threads ${CMAKE_DL_LIBS} m)
+    check_cxx_source_compiles([=[
+#include <pugixml.hpp>
+#include <sqlite3.h>
+#include <string>
+#include <thread>
+int main(int c, char**) {
+  pugi::xml_document d;
+  int n = 0;
+  std::thread t([&] { n = static_cast<int>(std::to_string(c).size()); });
+  t.join();
+  return !d.load_string("<a/>") || sqlite3_libversion_number() <= 0 || n > 9;
+}]=] GAITKIN_CAN_LINK_STATIC_PIE)
+    unset(CMAKE_REQUIRED_FLAGS)
+    unset(CMAKE_REQUIRED_LINK_OPTIONS)
+    unset(CMAKE_REQUIRED_LIBRARIES)
+  endif()
+  if(GAITKIN_CAN_LINK_STATIC_PIE)
     set(_gaitkin_cli_static ON)
   else()
-    message(STATUS "gaitkin: the gaitkin command is linked dynamically (static libc, libstdc++, "
-                   "libpugixml.a or libsqlite3.a not found)")
+    message(STATUS "gaitkin: the gaitkin command is linked dynamically (libpugixml.a or "
+                   "libsqlite3.a not found, or a static PIE of them, libc and libstdc++ does "
+                   "not link)")
   endif()
 endif()
 if(_gaitkin_cli_static)
