@@ -34,8 +34,9 @@ target_include_directories(gaitkin_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gaitkin_project_options(gaitkin_cli)
 
 # Linked statically (as a static PIE) where the system has the static libraries (libc,
-# libstdc++, pugixml, SQLite: Debian's -dev packages ship them): a process that loads no shared library starts in
-# half the time (docs/performance.md, "Start-up"); nothing in the command needs the loader.
+# libstdc++, pugixml, SQLite: Debian's -dev packages ship them): a process that loads no
+# shared library starts in half the time (docs/performance.md, "Start-up"); nothing in the
+# command needs the loader.
 set(_gaitkin_cli_static OFF)
 if(GAITKIN_CLI_STATIC)
   find_library(GAITKIN_PUGIXML_ARCHIVE NAMES libpugixml.a)

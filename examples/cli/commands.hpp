@@ -159,7 +159,7 @@ void report_upper_defaults(const PigModel& model);
 
 /// The command line as one string, for the GAITKIN group of files gaitkin writes.
 std::string command_line();
-/// Set by main() from its arguments.
-void set_command_arguments(int argc, char** argv);
+/// Set by main().
+void set_command_line(const std::string& line);
 
 }  // namespace gaitkin::cli

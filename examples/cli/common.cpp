@@ -20,9 +20,9 @@
 namespace gaitkin::cli {
 namespace {
 
-std::vector<std::string>& stored_arguments() {
-  static std::vector<std::string> args;
-  return args;
+std::string& stored_command_line() {
+  static std::string line;
+  return line;
 }
 
 // The C3D point kind of an output column group, by Vicon's names: angles, forces
@@ -76,12 +76,8 @@ Trial trial_with_outputs(const Trial& trial, const Table& t) {
 
 }  // namespace
 
-std::string command_line() {
-  std::string line;
-  for (const std::string& a : stored_arguments()) line += (line.empty() ? "" : " ") + a;
-  return line;
-}
-void set_command_arguments(int argc, char** argv) { stored_arguments().assign(argv, argv + argc); }
+std::string command_line() { return stored_command_line(); }
+void set_command_line(const std::string& line) { stored_command_line() = line; }
 
 std::string marker_prefix(const AnglesOptions& o, const Trial& trial) {
   if (o.given.count("--prefix")) return o.prefix;

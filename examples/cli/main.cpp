@@ -89,7 +89,9 @@ void heap_in_huge_pages() {
 int main(int argc, char** argv) {
   using namespace gaitkin::cli;
   heap_in_huge_pages();
-  set_command_arguments(argc, argv);
+  std::string line;
+  for (int i = 0; i < argc; ++i) line += (i ? " " : "") + std::string(argv[i]);
+  set_command_line(line);
 
   CLI::App app;
   setup_main_app(app);
