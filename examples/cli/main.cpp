@@ -2,6 +2,7 @@
 // its own file (cmd_<name>.cpp) and adds itself with its options (the shared ones come from
 // cli.hpp). Errors print one line on stderr: exit 2 for a usage error (whatever CLI11's own
 // exit code), 1 for anything else; --help and --version print on stdout and exit 0.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -52,11 +53,14 @@ int usage_error(const CLI::App& app, const std::string& what, bool top_level = f
 // of `gaitkin info`'s time (docs/performance.md, "Start-up"). Blocks up to glibc's largest mmap
 // threshold (32 MB) come from the main heap, which grows 16 MB at a time and is not trimmed
 // below 64 MB (for every arena: `batch`'s workers may keep that much freed memory each); the
-// heap from the next 2 MB boundary on is marked MADV_HUGEPAGE, and the address space below that
-// boundary (up to 2 MB, never touched beyond its first page) is taken once, so the trial's
-// arrays start above it. Where the kernel gives no huge page, this changes nothing; where the
-// heap did not grow by brk (the probe outside the new break), nothing is marked.
-void* heap_below_boundary = nullptr;  // kept for the process's life
+// heap from the first 2 MB boundary above what growing it wrote is marked MADV_HUGEPAGE, and
+// the address space below that boundary (about 2 MB at most, never touched beyond its first
+// pages) is taken once, so the trial's arrays start above it. Where the kernel gives no huge
+// page, this changes nothing; where the heap did not grow by brk (the probe outside the new
+// break), nothing is marked.
+// Kept for the process's life (volatile: the store, so the malloc() before it, is not elided as
+// a write nothing reads).
+void* volatile heap_below_boundary = nullptr;
 void heap_in_huge_pages() {
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
   constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
@@ -64,13 +68,19 @@ void heap_in_huge_pages() {
       !mallopt(M_TOP_PAD, 16 << 20))
     return;
   const auto old_break = reinterpret_cast<std::uintptr_t>(::sbrk(0));
-  void* volatile grow = std::malloc(4 << 20);  // grows the heap by it and the pad (volatile:
-  std::free(grow);                             // the pair is not elided); freed into its top
+  // A block just larger than the heap's free top (mallinfo2's keepcost) grows the heap by the
+  // pad; taking it writes the new top's header just past it, before anything is marked, so the
+  // 2 MB range holding that header has a 4 KiB page and gets no huge page: the marked range
+  // starts above it (volatile: the pair is not elided; freed back into the top).
+  const std::size_t size = mallinfo2().keepcost + (64u << 10);
+  void* volatile grow = std::malloc(size);
+  const auto written = reinterpret_cast<std::uintptr_t>(grow) + size + 64;
+  std::free(grow);
   // Where the heap's free top now starts: a block taken there and given back at the end.
   void* probe = std::malloc(16);
   const auto here = reinterpret_cast<std::uintptr_t>(probe);
   const auto new_break = reinterpret_cast<std::uintptr_t>(::sbrk(0));
-  const std::uintptr_t lo = (here + huge - 1) & ~(huge - 1);
+  const std::uintptr_t lo = (std::max(here, written) + huge - 1) & ~(huge - 1);
   const std::uintptr_t hi = new_break & ~(huge - 1);
   // The probe must be the top of the brk heap grown above (a few hundred KB of its old top may
   // lie below the old break), with a whole huge page above the boundary; else nothing is
