@@ -21,6 +21,13 @@
 #include <unistd.h>
 #endif
 
+// glibc 2.33 has mallinfo2(), which the heap's setup below reads.
+#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+#if __GLIBC_PREREQ(2, 33)
+#define GAITKIN_HEAP_IN_HUGE_PAGES 1
+#endif
+#endif
+
 namespace {
 
 using gaitkin::cli::Command;
@@ -62,7 +69,7 @@ int usage_error(const CLI::App& app, const std::string& what, bool top_level = f
 // a write nothing reads).
 void* volatile heap_below_boundary = nullptr;
 void heap_in_huge_pages() {
-#if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
+#ifdef GAITKIN_HEAP_IN_HUGE_PAGES
   constexpr std::uintptr_t huge = std::uintptr_t{2} << 20;
   if (!mallopt(M_MMAP_THRESHOLD, 32 << 20) || !mallopt(M_TRIM_THRESHOLD, 64 << 20) ||
       !mallopt(M_TOP_PAD, 16 << 20))
