@@ -109,8 +109,8 @@ if(GAITKIN_HAVE_CERES)
     gaitkin_add_test(test_gom_plugin_gait test_gom_plugin_gait.cpp LIBS gaitkin::gom gaitkin::io)
   endif()
 endif()
-# gom/batch.hpp without the Ceres path, linked with gaitkin::core only (no Ceres), as the gaitkin
-# command uses it.
+# The gom umbrella without the Ceres path, linked with gaitkin::core only (no Ceres), as the
+# gaitkin command uses gom/batch.hpp.
 gaitkin_add_test(test_gom_without_ceres test_gom_without_ceres.cpp)
 
 # ---- every public header compiles and links on its own ----------------------
@@ -134,9 +134,9 @@ if(GAITKIN_HEADER_CHECK)
   set(_core_includes "")
   foreach(_h IN LISTS _headers)
     string(MAKE_C_IDENTIFIER "${_h}" _id)
-    # The Ceres path (gom/residuals.hpp, and gom.hpp which includes it) needs Ceres; skip it
-    # when Ceres was not found (the other gom headers compile without it).
-    if(_h MATCHES "^gaitkin/gom(/residuals)?\\.hpp$" AND NOT GAITKIN_HAVE_CERES)
+    # The Ceres path (gom/residuals.hpp) needs Ceres; skip it when Ceres was not found (the
+    # other gom headers and the umbrella gom.hpp compile without it).
+    if(_h STREQUAL "gaitkin/gom/residuals.hpp" AND NOT GAITKIN_HAVE_CERES)
       continue()
     endif()
     # The core's folder umbrellas: gaitkin.hpp includes all four, and each header they list has

@@ -1,14 +1,14 @@
-// gom/batch.hpp without the Ceres path: a program that does not include gom/residuals.hpp
-// compiles and links without Ceres (this one links gaitkin::core only), solves with the
-// analytic and per-segment methods, and refuses Method::Ceres with a message naming the header
-// that brings it (the gaitkin command is such a program: docs/architecture.md).
+// Global optimisation without the Ceres path: a program that includes the gom umbrella but not
+// gom/residuals.hpp compiles and links without Ceres (this one links gaitkin::core only),
+// solves with the analytic and per-segment methods, and refuses Method::Ceres with a message
+// naming the header that brings it (the gaitkin command, with gom/batch.hpp, is such a
+// program: docs/architecture.md).
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/gom/batch.hpp"
-#include "gaitkin/gom/model.hpp"
+#include "gaitkin/gom.hpp"
 
 #include <catch2/catch.hpp>
 

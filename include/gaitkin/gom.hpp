@@ -1,7 +1,10 @@
 /// @file gom.hpp
-/// Umbrella header for global optimisation (gaitkin/gom/, target gaitkin::gom, needs Ceres):
-/// chain models, the per-frame workspace, the solvers, Ceres residuals, the per-segment
-/// baseline, the batch over threads and the Plug-in-Gait lower body as a chain model.
+/// Umbrella header for global optimisation (gaitkin/gom/): chain models, the per-frame
+/// workspace, the analytic and per-segment solvers, the batch over threads, the smoother and
+/// the Plug-in-Gait lower body as a chain model. Not the Ceres path: a program that solves
+/// with Ceres (Method::Ceres, solve_frame_ceres(), a robust loss or bounds) includes
+/// "gaitkin/gom/residuals.hpp" as well and links Ceres (target gaitkin::gom); the umbrella
+/// needs neither (docs/gom.md, "Headers").
 #pragma once
 
 #include "gaitkin/gom/baseline.hpp"
@@ -9,6 +12,5 @@
 #include "gaitkin/gom/data.hpp"
 #include "gaitkin/gom/model.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
-#include "gaitkin/gom/residuals.hpp"
 #include "gaitkin/gom/smooth.hpp"
 #include "gaitkin/gom/solve.hpp"
