@@ -3,6 +3,7 @@
 /// filtering, splines, gap filling, gait events and gait cycles.
 #pragma once
 
+#include "gaitkin/signal/cycle_types.hpp"
 #include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/signal/events.hpp"
 #include "gaitkin/signal/filter.hpp"

@@ -25,7 +25,8 @@
 
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/io/svg.hpp"
-#include "gaitkin/signal/cycles.hpp"
+#include "gaitkin/signal/cycle_types.hpp"
+#include "gaitkin/signal/spline.hpp"
 #include "gaitkin/stats/norms.hpp"
 #include "gaitkin/stats/scores.hpp"
 

@@ -31,59 +31,13 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
+#include "gaitkin/signal/cycle_types.hpp"
 #include "gaitkin/signal/events.hpp"
 #include "gaitkin/signal/spline.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin {
-
-/// Spatiotemporal parameters of one cycle (lengths in mm, times in s).
-struct SpatiotemporalCycle {
-  Side side = Side::Left;
-  double start_frame = 0, end_frame = 0;
-  double stride_time_s = 0, cadence_steps_per_min = 0;
-  double stride_length_mm = 0, walking_speed_mm_s = 0;
-  double step_length_mm = 0, step_time_s = 0;
-  double stance_pct = 0, swing_pct = 0;
-  double double_support_s = 0, double_support_pct = 0;
-};
-
-/// The parameters of a side's cycles and their means (NaN skipped; NaN when none).
-struct SpatiotemporalSide {
-  std::vector<SpatiotemporalCycle> cycles;
-  SpatiotemporalCycle mean;  ///< start_frame/end_frame of the mean are NaN
-};
-
-/// Spatiotemporal parameters of both sides.
-struct Spatiotemporal {
-  SpatiotemporalSide left, right;
-  std::string left_marker, right_marker;  ///< the heel (or ankle) markers used for lengths
-  Eigen::Vector3d progression = Eigen::Vector3d::Zero();
-};
-
-/// The spatiotemporal parameters by the names gaitkin writes them under (`gaitkin cycles
-/// --summary`, the batch database, norms), in report order.
-inline constexpr std::size_t kSpatiotemporalParameterCount = 10;
-inline const std::array<std::pair<const char*, double SpatiotemporalCycle::*>,
-                        kSpatiotemporalParameterCount>&
-spatiotemporal_parameters() {
-  static const std::array<std::pair<const char*, double SpatiotemporalCycle::*>,
-                          kSpatiotemporalParameterCount>
-      p = {{
-          {"walking_speed_mm_per_s", &SpatiotemporalCycle::walking_speed_mm_s},
-          {"cadence_steps_per_min", &SpatiotemporalCycle::cadence_steps_per_min},
-          {"stride_length_mm", &SpatiotemporalCycle::stride_length_mm},
-          {"stride_time_s", &SpatiotemporalCycle::stride_time_s},
-          {"step_length_mm", &SpatiotemporalCycle::step_length_mm},
-          {"step_time_s", &SpatiotemporalCycle::step_time_s},
-          {"stance_pct", &SpatiotemporalCycle::stance_pct},
-          {"swing_pct", &SpatiotemporalCycle::swing_pct},
-          {"double_support_s", &SpatiotemporalCycle::double_support_s},
-          {"double_support_pct", &SpatiotemporalCycle::double_support_pct},
-      }};
-  return p;
-}
 
 namespace detail {
 
@@ -213,69 +167,6 @@ inline std::vector<double> normalise_to_cycle(const std::vector<double>& y, int 
   }
   return resample(t, v, linspace(i0, i1, points));
 }
-
-/// Mean and SD per normalised point.
-struct CurveStats {
-  std::vector<double> mean;    ///< NaN where no curve has a value
-  std::vector<double> sd;      ///< sample SD (n - 1); NaN where fewer than two values
-  std::vector<std::size_t> n;  ///< curves with a value at the point
-};
-
-/// Mean and sample SD across curves (cycles), point by point, skipping NaN. All curves must
-/// have the same length (InvalidArgument otherwise).
-inline CurveStats curve_stats(const std::vector<std::vector<double>>& curves) {
-  CurveStats s;
-  if (curves.empty()) return s;
-  const std::size_t m = curves.front().size();
-  s.mean.assign(m, 0.0);
-  s.sd.assign(m, 0.0);
-  s.n.assign(m, 0);
-  for (const auto& c : curves) detail::check_size("curve_stats curve length", m, c.size());
-  for (std::size_t k = 0; k < m; ++k) {
-    double sum = 0;
-    for (const auto& c : curves)
-      if (std::isfinite(c[k])) {
-        sum += c[k];
-        ++s.n[k];
-      }
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    s.mean[k] = s.n[k] ? sum / static_cast<double>(s.n[k]) : nan;
-    double ss = 0;
-    for (const auto& c : curves)
-      if (std::isfinite(c[k])) ss += (c[k] - s.mean[k]) * (c[k] - s.mean[k]);
-    s.sd[k] = s.n[k] > 1 ? std::sqrt(ss / static_cast<double>(s.n[k] - 1)) : nan;
-  }
-  return s;
-}
-
-/// Statistics across trials, as the thesis averages ten trials per subject: the mean of the
-/// trials' mean curves and the SD between them (each trial weighs the same whatever its
-/// cycle count); n counts the trials with a value at the point.
-inline CurveStats across_trials(const std::vector<CurveStats>& trials) {
-  std::vector<std::vector<double>> means;
-  for (const auto& t : trials) means.push_back(t.mean);
-  return curve_stats(means);
-}
-
-/// Which side's cycles cut a column, by Plug-in-Gait's names: an L or R followed by an
-/// upper-case letter is that side's ("LHipAngles_X", "RKneeMoment_Y"); any other name
-/// ("CentreOfMass_X") is cut by both sides' cycles.
-enum class ColumnSide { Left, Right, Both };
-
-inline ColumnSide column_side(const std::string& name) {
-  if (name.size() >= 2 && (name[0] == 'L' || name[0] == 'R') && name[1] >= 'A' && name[1] <= 'Z')
-    return name[0] == 'L' ? ColumnSide::Left : ColumnSide::Right;
-  return ColumnSide::Both;
-}
-
-/// One side's cycles of a table (cut_cycles()).
-struct SideCycles {
-  std::vector<GaitCycle> cycles;
-  /// [cycle][column][point]: the columns normalised onto each cycle; all NaN for a column of
-  /// the other side
-  std::vector<std::vector<std::vector<double>>> curves;
-  std::vector<CurveStats> stats;  ///< [column]: mean and SD over the cycles (NaN: no cycle)
-};
 
 /// The columns `columns` of `table` (one row per frame, the first row frame `first_frame`) cut
 /// into each side's gait cycles of `events` ([Left, Right]) and normalised onto `points`

@@ -23,60 +23,13 @@
 #include "gaitkin/error.hpp"
 #include "gaitkin/lab_vertical.hpp"
 #include "gaitkin/side.hpp"
+#include "gaitkin/signal/cycle_types.hpp"
 #include "gaitkin/signal/filter.hpp"
 #include "gaitkin/signal/gap_fill.hpp"
 #include "gaitkin/travel_direction.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin {
-
-/// The two gait events.
-enum class GaitEventType { FootStrike, FootOff };
-
-/// Where a gait event came from.
-enum class EventSource {
-  Markers,     ///< detected from the markers (detect_gait_events(), Zeni et al. 2008)
-  Stored,      ///< the trial's EVENT group
-  Plate,       ///< a force plate's vertical force crossing a threshold (force_plate_events())
-  Propagated,  ///< matched from another event's foot-marker pattern (propagate_events())
-  Switch,      ///< an analog foot switch changing state (foot_switch_events())
-};
-
-/// "markers", "stored", "plate": the `source` column of `gaitkin events`.
-inline const char* event_source_name(EventSource s) {
-  return s == EventSource::Stored       ? "stored"
-         : s == EventSource::Plate      ? "plate"
-         : s == EventSource::Propagated ? "propagated"
-         : s == EventSource::Switch     ? "switch"
-                                        : "markers";
-}
-
-/// One gait event.
-struct GaitEvent {
-  Side side = Side::Left;
-  GaitEventType type = GaitEventType::FootStrike;
-  double frame = 0;  ///< file frame number, possibly fractional
-  EventSource source = EventSource::Markers;
-};
-
-/// "Foot Strike" / "Foot Off", as Vicon writes the event label.
-inline const char* event_label(GaitEventType t) {
-  return t == GaitEventType::FootStrike ? "Foot Strike" : "Foot Off";
-}
-
-/// Time of a frame number on the C3D EVENT clock: (frame - 1) / rate seconds, frame 1 at 0 s.
-/// Not the tables' `time` column, which starts at the trial's first frame
-/// (Trial::time_since_first_frame()).
-inline double c3d_event_time(double frame, double rate) { return (frame - 1.0) / rate; }
-/// Frame number of a C3D EVENT time: time * rate + 1.
-inline double frame_of_c3d_event_time(double time_s, double rate) { return time_s * rate + 1.0; }
-
-namespace detail {
-inline void sort_events(std::vector<GaitEvent>& e) {
-  std::stable_sort(e.begin(), e.end(),
-                   [](const GaitEvent& a, const GaitEvent& b) { return a.frame < b.frame; });
-}
-}  // namespace detail
 
 /// The foot strikes and foot offs a trial stores (Trial::events, from the C3D EVENT group):
 /// context "Left"/"Right" and label "Foot Strike"/"Foot Off" (case-insensitive); other events
@@ -323,49 +276,6 @@ inline EventDetection detect_gait_events(const Trial& trial,
         toe ? p + "TOE" : std::string();
   }
   detail::sort_events(out.events);
-  return out;
-}
-
-/// A gait cycle of one side: from a foot strike to the next foot strike of the same side,
-/// with the events inside it (NaN where the trial has none).
-struct GaitCycle {
-  Side side = Side::Left;
-  double start_frame = 0;                                                     ///< foot strike
-  double end_frame = 0;                                                       ///< next foot strike
-  double foot_off_frame = std::numeric_limits<double>::quiet_NaN();           ///< same side
-  double opposite_foot_off_frame = std::numeric_limits<double>::quiet_NaN();  ///< first
-  double opposite_foot_strike_frame = std::numeric_limits<double>::quiet_NaN();  ///< first
-  /// Cycle length in frames.
-  double frames() const { return end_frame - start_frame; }
-};
-
-/// The cycles of one side: each pair of consecutive foot strikes of that side, with the first
-/// foot off of that side between them and the first opposite foot off and foot strike after
-/// the start (inside the cycle). Events need not be sorted.
-inline std::vector<GaitCycle> gait_cycles(const std::vector<GaitEvent>& events, Side side) {
-  std::vector<GaitEvent> e(events);
-  detail::sort_events(e);
-  std::vector<double> strikes;
-  for (const auto& g : e)
-    if (g.side == side && g.type == GaitEventType::FootStrike) strikes.push_back(g.frame);
-  std::vector<GaitCycle> out;
-  for (std::size_t k = 0; k + 1 < strikes.size(); ++k) {
-    GaitCycle c;
-    c.side = side;
-    c.start_frame = strikes[k];
-    c.end_frame = strikes[k + 1];
-    if (!(c.end_frame > c.start_frame)) continue;  // two strikes in one frame: no cycle
-    auto first_in = [&](Side s, GaitEventType t, double from) {
-      for (const auto& g : e)
-        if (g.side == s && g.type == t && g.frame > from && g.frame < c.end_frame) return g.frame;
-      return std::numeric_limits<double>::quiet_NaN();
-    };
-    c.foot_off_frame = first_in(side, GaitEventType::FootOff, c.start_frame);
-    c.opposite_foot_off_frame = first_in(opposite(side), GaitEventType::FootOff, c.start_frame);
-    c.opposite_foot_strike_frame =
-        first_in(opposite(side), GaitEventType::FootStrike, c.start_frame);
-    out.push_back(c);
-  }
   return out;
 }
 

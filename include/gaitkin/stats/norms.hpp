@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/signal/cycles.hpp"
+#include "gaitkin/signal/cycle_types.hpp"
 
 namespace gaitkin {
 
