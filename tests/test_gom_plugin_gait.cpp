@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
 #include "gaitkin/gom/residuals.hpp"  // Method::Ceres
 #include "gaitkin/io/c3d_reader.hpp"

@@ -12,5 +12,6 @@
 #include "gaitkin/gom/data.hpp"
 #include "gaitkin/gom/model.hpp"
 #include "gaitkin/gom/plugin_gait_model.hpp"
+#include "gaitkin/gom/result.hpp"
 #include "gaitkin/gom/smooth.hpp"
 #include "gaitkin/gom/solve.hpp"

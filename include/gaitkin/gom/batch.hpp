@@ -24,6 +24,7 @@
 #include "gaitkin/error.hpp"
 #include "gaitkin/gom/data.hpp"
 #include "gaitkin/gom/model.hpp"
+#include "gaitkin/gom/result.hpp"
 #include "gaitkin/gom/solve.hpp"
 #include "gaitkin/table.hpp"
 #include "gaitkin/trial.hpp"
@@ -32,7 +33,7 @@ namespace gaitkin::gom {
 
 namespace detail {
 /// The per-frame solver of Method::Ceres, solve_frame_ceres(): gom/residuals.hpp sets it when a
-/// program includes it, so that only a program that includes that header (or gaitkin/gom.hpp)
+/// program includes it, so that only a program that includes that header (not the umbrella gom.hpp)
 /// compiles and links Ceres; every other includer of this header solves without it.
 using CeresFrameSolver = FrameSummary (*)(const Model&, Data&, const double*, double*,
                                           const CeresOptions&);
@@ -46,7 +47,7 @@ inline CeresFrameSolver& ceres_frame_solver() {
 enum class Method {
   Analytic,  ///< solve_frame(): analytic Jacobian, hand-written Levenberg-Marquardt (fast)
   Ceres,     ///< solve_frame_ceres(): one ceres::Problem per frame (robust losses, bounds);
-             ///< needs gaitkin/gom/residuals.hpp (or gaitkin/gom.hpp) included in the program
+             ///< needs gaitkin/gom/residuals.hpp included in the program (gom.hpp leaves it out)
   Segment    ///< solve_frame_segments(): the unconstrained per-segment baseline, no joints
 };
 
@@ -62,44 +63,6 @@ struct BatchOptions {
   /// throws, no further chunk starts, the chunks already running finish, and solve_frames()
   /// rethrows that exception (how the Python package stops a solve on Ctrl-C).
   std::function<void(std::size_t, std::size_t)> progress;
-};
-
-/// Per-frame results of a trial.
-struct TrialResult {
-  std::vector<std::string> coordinate_names;  ///< Model::coordinate_names()
-  std::size_t frame_count = 0, dof_count = 0, segment_count = 0;
-  std::vector<double> q;             ///< frames x dofs, row-major: mm and radians, NaN if unsolved
-  std::vector<SegmentFramed> poses;  ///< frames x segments: lab poses (NaN if unsolved)
-  std::vector<FrameSummary> frames;  ///< per frame: cost, RMS, iterations, status
-  /// frames x markers: distance (mm) from each model marker to its measurement at the solution,
-  /// NaN where the marker is missing or the frame unsolved
-  std::vector<double> marker_residuals_mm;
-  std::size_t marker_count = 0;
-
-  /// Coordinates of frame `f` (dof_count values).
-  const double* coordinates(std::size_t f) const { return q.data() + f * dof_count; }
-  /// Residual distance (mm) of marker `m` in frame `f`.
-  double marker_residual(std::size_t f, std::size_t m) const {
-    return marker_residuals_mm[f * marker_count + m];
-  }
-  /// Lab pose of segment `s` in frame `f`.
-  const SegmentFramed& pose(std::size_t f, std::size_t s) const {
-    return poses[f * segment_count + s];
-  }
-  /// Sum of the iterations over all frames.
-  long total_iterations() const {
-    long n = 0;
-    for (const FrameSummary& s : frames) n += s.iterations;
-    return n;
-  }
-  /// Mean final cost over the frames that have one.
-  double mean_cost() const {
-    double sum = 0.0;
-    std::size_t n = 0;
-    for (const FrameSummary& s : frames)
-      if (std::isfinite(s.cost)) sum += s.cost, ++n;
-    return n ? sum / static_cast<double>(n) : std::numeric_limits<double>::quiet_NaN();
-  }
 };
 
 namespace detail {

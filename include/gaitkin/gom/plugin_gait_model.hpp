@@ -27,8 +27,8 @@
 #include <vector>
 
 #include "gaitkin/error.hpp"
-#include "gaitkin/gom/batch.hpp"
 #include "gaitkin/gom/model.hpp"
+#include "gaitkin/gom/result.hpp"
 #include "gaitkin/pig/lower_body.hpp"
 #include "gaitkin/pig/static_calibration.hpp"
 #include "gaitkin/pig/trial_runner.hpp"

@@ -34,32 +34,10 @@
 #include "gaitkin/gom/baseline.hpp"
 #include "gaitkin/gom/data.hpp"
 #include "gaitkin/gom/model.hpp"
+#include "gaitkin/gom/result.hpp"
 #include "gaitkin/trial.hpp"
 
 namespace gaitkin::gom {
-
-/// How a frame's solve ended.
-enum class SolveStatus {
-  Converged,      ///< a tolerance was met
-  MaxIterations,  ///< stopped at max_iterations
-  TooFewMarkers,  ///< fewer residuals than coordinates, or a joint no measured marker depends on
-  Failed          ///< non-finite cost or a solver failure
-};
-
-/// "converged", "max_iterations", "too_few_markers", "failed".
-inline std::string to_string(SolveStatus s) {
-  switch (s) {
-    case SolveStatus::Converged:
-      return "converged";
-    case SolveStatus::MaxIterations:
-      return "max_iterations";
-    case SolveStatus::TooFewMarkers:
-      return "too_few_markers";
-    case SolveStatus::Failed:
-      return "failed";
-  }
-  return "failed";
-}
 
 /// Stopping rules; the defaults are Ceres's (ceres::Solver::Options). Tighter values are
 /// allowed; looser ones are the caller's choice.
@@ -84,15 +62,6 @@ struct CeresOptions {
   RobustLoss loss = RobustLoss::None;
   double loss_scale_mm = 10.0;
   std::vector<double> lower, upper;
-};
-
-/// What a frame's solve gives besides q and the poses (in gom::Data).
-struct FrameSummary {
-  double cost = std::numeric_limits<double>::quiet_NaN();    ///< final cost, mm^2
-  double rms_mm = std::numeric_limits<double>::quiet_NaN();  ///< RMS model-measured distance
-  int iterations = 0;    ///< trust-region iterations (successful and not)
-  int markers_used = 0;  ///< measured markers with weight > 0
-  SolveStatus status = SolveStatus::Failed;
 };
 
 namespace detail {
