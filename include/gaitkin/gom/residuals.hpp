@@ -32,7 +32,7 @@ struct MarkerResidual {
   int marker = 0;
   Eigen::Vector3d measured = Eigen::Vector3d::Zero();
 
-  /// Fixed-size form: q is the whole coordinate vector.
+  /// q is the whole coordinate vector.
   template <typename T>
   bool operator()(const T* q, T* r) const {
     const Marker& mk = model->markers()[static_cast<std::size_t>(marker)];
@@ -57,7 +57,7 @@ struct FrameResidual {
   std::vector<int> markers;               ///< model indices of the measured markers
   std::vector<Eigen::Vector3d> measured;  ///< their measured positions
 
-  /// Fixed-size form: q is the whole coordinate vector.
+  /// q is the whole coordinate vector.
   template <typename T>
   bool operator()(const T* q, T* r) const {
     std::vector<SegmentFrame<T>> poses(model->segment_count());
@@ -78,68 +78,39 @@ struct FrameResidual {
 };
 
 namespace detail {
-template <int N>
-ceres::CostFunction* fixed_marker_cost(const MarkerResidual& f) {
-  return new ceres::AutoDiffCostFunction<MarkerResidual, 3, N>(new MarkerResidual(f));
-}
+/// Derivatives per pass of ceres::DynamicAutoDiffCostFunction (its Stride, Ceres's default):
+/// the residuals are evaluated on Jets of 4, ceil(dof_count / 4) passes per evaluation. Strides
+/// 4, 6, 8 and 12 measured on the bench_gom cases: 4 and 6 fastest (8 and 12 up to 1.25x
+/// slower with a robust loss).
+inline constexpr int kCeresStride = 4;
 }  // namespace detail
 
-/// A Ceres cost function for marker `marker` measured at `measured`: fixed-size automatic
-/// differentiation for the built-in models' sizes (6, 18, 20, 22, 24 coordinates), dynamic
-/// (ceres::DynamicAutoDiffCostFunction, stride 8) for any other size. Caller owns it (or the
-/// Problem does).
+/// A Ceres cost function for marker `marker` measured at `measured`: automatic
+/// differentiation over the whole q (ceres::DynamicAutoDiffCostFunction, any model size).
+/// Caller owns it (or the Problem does).
+///
+/// Why not fixed-size ceres::AutoDiffCostFunction for the built-in sizes (until session 12):
+/// on the 18- to 24-coordinate models it was 1.7-2.7 times slower than this (Jets of 18-24
+/// derivatives through the whole forward kinematics, against passes of 4), and its five sizes
+/// of two residuals cost 4 s of compile time in every program that includes this header
+/// (docs/performance.md, "Global optimisation").
 inline ceres::CostFunction* make_marker_cost(const Model& model, int marker,
                                              const Eigen::Vector3d& measured) {
   MarkerResidual f;
   f.model = &model;
   f.marker = marker;
   f.measured = measured;
-  switch (model.dof_count()) {
-    case 6:
-      return detail::fixed_marker_cost<6>(f);
-    case 18:
-      return detail::fixed_marker_cost<18>(f);
-    case 20:
-      return detail::fixed_marker_cost<20>(f);
-    case 22:
-      return detail::fixed_marker_cost<22>(f);
-    case 24:
-      return detail::fixed_marker_cost<24>(f);
-    default:
-      break;
-  }
-  auto* c = new ceres::DynamicAutoDiffCostFunction<MarkerResidual, 8>(new MarkerResidual(f));
+  auto* c = new ceres::DynamicAutoDiffCostFunction<MarkerResidual, detail::kCeresStride>(
+      new MarkerResidual(f));
   c->AddParameterBlock(model.dof_count());
   c->SetNumResiduals(3);
   return c;
 }
 
-namespace detail {
-template <int N>
-ceres::CostFunction* fixed_frame_cost(const FrameResidual& f) {
-  const int residuals = 3 * static_cast<int>(f.markers.size());
-  return new ceres::AutoDiffCostFunction<FrameResidual, ceres::DYNAMIC, N>(new FrameResidual(f),
-                                                                           residuals);
-}
-}  // namespace detail
-
-/// A Ceres cost function for a whole frame (FrameResidual), sized as make_marker_cost().
+/// A Ceres cost function for a whole frame (FrameResidual), as make_marker_cost().
 inline ceres::CostFunction* make_frame_cost(const FrameResidual& f) {
-  switch (f.model->dof_count()) {
-    case 6:
-      return detail::fixed_frame_cost<6>(f);
-    case 18:
-      return detail::fixed_frame_cost<18>(f);
-    case 20:
-      return detail::fixed_frame_cost<20>(f);
-    case 22:
-      return detail::fixed_frame_cost<22>(f);
-    case 24:
-      return detail::fixed_frame_cost<24>(f);
-    default:
-      break;
-  }
-  auto* c = new ceres::DynamicAutoDiffCostFunction<FrameResidual, 8>(new FrameResidual(f));
+  auto* c = new ceres::DynamicAutoDiffCostFunction<FrameResidual, detail::kCeresStride>(
+      new FrameResidual(f));
   c->AddParameterBlock(f.model->dof_count());
   c->SetNumResiduals(3 * static_cast<int>(f.markers.size()));
   return c;
