@@ -87,6 +87,16 @@ inline double z_for(double confidence) {
   return gaitkin::detail::normal_quantile(0.5 + confidence / 2);
 }
 
+/// The mean of `v`, summed in order (NaN when empty). The statistics
+/// here are written as loops, not Eigen reductions: the same sums, and a translation unit
+/// that includes this header does not instantiate Eigen's dynamic-size reduction kernels
+/// (docs/performance.md, "Header compile cost").
+inline double mean(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i) sum += v[i];
+  return sum / static_cast<double>(v.size());
+}
+
 /// Sums of the complete pairs: count, means, and sums of squared and cross deviations.
 struct PairedSums {
   Eigen::Index n = 0;
@@ -99,12 +109,15 @@ inline PairedSums paired_sums(const Eigen::Ref<const Eigen::VectorXd>& reference
   PairedSums s;
   s.n = x.size();
   if (s.n == 0) return s;
-  s.mean_x = x.mean();
-  s.mean_y = y.mean();
-  const Eigen::VectorXd dx = x.array() - s.mean_x, dy = y.array() - s.mean_y;
-  s.sxx = dx.squaredNorm();
-  s.syy = dy.squaredNorm();
-  s.sxy = dx.dot(dy);
+  s.mean_x = mean(x);
+  s.mean_y = mean(y);
+  s.sxx = s.syy = s.sxy = 0.0;
+  for (Eigen::Index i = 0; i < s.n; ++i) {
+    const double dx = x[i] - s.mean_x, dy = y[i] - s.mean_y;
+    s.sxx += dx * dx;
+    s.syy += dy * dy;
+    s.sxy += dx * dy;
+  }
   return s;
 }
 
@@ -174,12 +187,32 @@ inline TwoWayAnova two_way_anova(const Eigen::Ref<const Eigen::MatrixXd>& table)
   TwoWayAnova a;
   a.n = static_cast<std::size_t>(table.rows());
   a.k = static_cast<std::size_t>(table.cols());
-  if (a.n < 2 || a.k < 2 || !table.allFinite()) return a;
+  if (a.n < 2 || a.k < 2) return a;
+  const Eigen::Index rows = table.rows(), cols = table.cols();
+  double sum = 0.0;
+  for (Eigen::Index j = 0; j < cols; ++j)
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      if (!std::isfinite(table(i, j))) return a;
+      sum += table(i, j);
+    }
   const double n = static_cast<double>(a.n), k = static_cast<double>(a.k);
-  const double grand = table.mean();
-  const double ss_rows = k * (table.rowwise().mean().array() - grand).square().sum();
-  const double ss_cols = n * (table.colwise().mean().array() - grand).square().sum();
-  const double ss_total = (table.array() - grand).square().sum();
+  const double grand = sum / (n * k);
+  double ss_rows = 0.0, ss_cols = 0.0, ss_total = 0.0;
+  for (Eigen::Index i = 0; i < rows; ++i) {
+    double row = 0.0;
+    for (Eigen::Index j = 0; j < cols; ++j) row += table(i, j);
+    ss_rows += (row / k - grand) * (row / k - grand);
+  }
+  for (Eigen::Index j = 0; j < cols; ++j) {
+    double col = 0.0;
+    for (Eigen::Index i = 0; i < rows; ++i) {
+      col += table(i, j);
+      ss_total += (table(i, j) - grand) * (table(i, j) - grand);
+    }
+    ss_cols += (col / n - grand) * (col / n - grand);
+  }
+  ss_rows *= k;
+  ss_cols *= n;
   const double ss_err = std::max(0.0, ss_total - ss_rows - ss_cols);
   a.msr = ss_rows / (n - 1);
   a.msc = ss_cols / (k - 1);
@@ -244,8 +277,10 @@ inline Eigen::MatrixXd paired_table(const Eigen::Ref<const Eigen::VectorXd>& ref
   Eigen::VectorXd x, y;
   detail::complete_pairs(reference, test, x, y);
   Eigen::MatrixXd t(x.size(), 2);
-  t.col(0) = x;
-  t.col(1) = y;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    t(i, 0) = x[i];
+    t(i, 1) = y[i];
+  }
   return t;
 }
 
@@ -255,7 +290,9 @@ inline double rmse(const Eigen::Ref<const Eigen::VectorXd>& reference,
   Eigen::VectorXd x, y;
   detail::complete_pairs(reference, test, x, y);
   if (x.size() == 0) return detail::kNaN;
-  return std::sqrt((y - x).squaredNorm() / static_cast<double>(x.size()));
+  double ss = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) ss += (y[i] - x[i]) * (y[i] - x[i]);
+  return std::sqrt(ss / static_cast<double>(x.size()));
 }
 
 /// Bland and Altman (1986): bias = mean(test - reference), SD with n - 1, limits bias +/- z SD
@@ -269,9 +306,12 @@ inline BlandAltman bland_altman(const Eigen::Ref<const Eigen::VectorXd>& referen
   BlandAltman b;
   b.n = static_cast<std::size_t>(x.size());
   if (b.n < 2) return b;
-  const Eigen::VectorXd d = y - x;
-  b.bias = d.mean();
-  b.sd = std::sqrt((d.array() - b.bias).square().sum() / static_cast<double>(b.n - 1));
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) sum += y[i] - x[i];
+  b.bias = sum / static_cast<double>(b.n);
+  double ss = 0.0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) ss += (y[i] - x[i] - b.bias) * (y[i] - x[i] - b.bias);
+  b.sd = std::sqrt(ss / static_cast<double>(b.n - 1));
   b.loa_lo = b.bias - z * b.sd;
   b.loa_hi = b.bias + z * b.sd;
   return b;
