@@ -250,8 +250,11 @@ BENCHMARK(BM_tiny_autodiff_noisy)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 /// One ceres::Problem built once and reused for every frame (the residual block's functor
 /// gets each frame's markers; possible on `noisy`, which misses no marker), Ceres's defaults as
-/// solve_frame_ceres() sets them, cold start per chunk of 100 frames, warm start inside.
-void BM_ceres_reused_problem_noisy(benchmark::State& state) {
+/// solve_frame_ceres() sets them, cold start per chunk of 100 frames, warm start inside. The
+/// cost function as the library's (dynamic autodiff, `fixed` false) or fixed-size
+/// (ceres::AutoDiffCostFunction<FrameResidual, 48, 18>, as the library's Ceres path was until
+/// session 12): the same Problem and solver in one binary, so the two differ only there.
+void run_reused_problem(benchmark::State& state, bool fixed) {
   const std::size_t frames = static_cast<std::size_t>(state.range(0));
   const Case c = load("noisy", model_of("noisy", false), frames);
   const std::size_t nm = c.model.marker_count(), stride = 3 * nm;
@@ -270,8 +273,18 @@ void BM_ceres_reused_problem_noisy(benchmark::State& state) {
   residual->measured.resize(nm);
   Eigen::Matrix<double, 18, 1> x = Eigen::Matrix<double, 18, 1>::Zero();
   ceres::Problem problem;
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<gom::FrameResidual, 48, 18>(residual),
-                           nullptr, x.data());
+  ceres::CostFunction* cost = nullptr;
+  if (fixed) {
+    cost = new ceres::AutoDiffCostFunction<gom::FrameResidual, 48, 18>(residual);
+  } else {
+    auto* dynamic =
+        new ceres::DynamicAutoDiffCostFunction<gom::FrameResidual, gom::detail::kCeresStride>(
+            residual);
+    dynamic->AddParameterBlock(18);
+    dynamic->SetNumResiduals(48);
+    cost = dynamic;
+  }
+  problem.AddResidualBlock(cost, nullptr, x.data());
   const gom::SolverOptions defaults;
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
@@ -299,7 +312,10 @@ void BM_ceres_reused_problem_noisy(benchmark::State& state) {
   }
   set_counters(state, frames, iterations);
 }
+void BM_ceres_reused_problem_noisy(benchmark::State& s) { run_reused_problem(s, false); }
+void BM_ceres_reused_problem_fixed_noisy(benchmark::State& s) { run_reused_problem(s, true); }
 BENCHMARK(BM_ceres_reused_problem_noisy)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ceres_reused_problem_fixed_noisy)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 /// The Plug-in-Gait-calibrated model (22 coordinates) on the shared Vicon trial (323 frames, a
 /// stair descent): Plug-in-Gait cold starts included, as `gaitkin angles --method gom` runs it.

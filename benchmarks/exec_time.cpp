@@ -1,6 +1,7 @@
-// exec_time ROUNDS PROGRAM [ARGS...]: runs PROGRAM as a fresh process ROUNDS times (stdout to
-// /dev/null) and prints the minimum, 10th percentile, median and 90th percentile of the wall
-// time from fork() to the end of waitpid(), in ms. Used by scripts/bench_startup.sh.
+// exec_time ROUNDS PROGRAM [ARGS...]: runs PROGRAM (found on PATH without a slash) as a fresh
+// process ROUNDS times (stdout to /dev/null) and prints the minimum, 10th percentile, median and
+// 90th percentile of the wall time from fork() to the end of waitpid(), in ms. Used by
+// scripts/bench_startup.sh.
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,13 +25,19 @@ int main(int argc, char** argv) {
     if (pid < 0) return 1;
     if (pid == 0) {
       const int null = open("/dev/null", O_WRONLY);
-      if (null >= 0) dup2(null, 1);
-      execv(argv[2], argv + 2);
+      if (null >= 0) {
+        dup2(null, 1);
+        close(null);
+      }
+      execvp(argv[2], argv + 2);
       _exit(127);
     }
     int status = 0;
     if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-      std::fprintf(stderr, "exec_time: %s failed (status %d)\n", argv[2], status);
+      if (WIFEXITED(status))
+        std::fprintf(stderr, "exec_time: %s exited with %d\n", argv[2], WEXITSTATUS(status));
+      else
+        std::fprintf(stderr, "exec_time: %s ended by signal %d\n", argv[2], WTERMSIG(status));
       return 1;
     }
     ms.push_back(

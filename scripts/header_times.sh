@@ -24,7 +24,7 @@ baseline
 for h in $(cd include && find gaitkin -name '*.hpp' | sort); do
   printf '#include "%s"\n' "$h" >"$tmp/tu.cpp"
   extra=()
-  case "$h" in gaitkin/gom/* | gaitkin/gom.hpp) extra=("${ceres_flags[@]}") ;; esac
+  case "$h" in gaitkin/gom/*) extra=("${ceres_flags[@]}") ;; esac
   best=""
   for _ in $(seq "$runs"); do
     /usr/bin/time -f '%U %S %M' -o "$tmp/t" "$cxx" "${flags[@]}" "${extra[@]}" "$tmp/tu.cpp"

@@ -51,7 +51,7 @@ xargs grep -HnE '^[[:space:]]*#[[:space:]]*include' </tmp/gaitkin_headers.$$ | a
     if (core && text ~ /[<"](fstream|cstdio|filesystem|pugixml\.hpp|nlohmann\/)/) {
       print "core header touches files or I/O libraries: " file; fail = 1
     }
-    if (d != "gom" && file != "gom.hpp" && text ~ /[<"]ceres\//) { print "Ceres outside gom/: " file; fail = 1 }
+    if (d != "gom" && text ~ /[<"]ceres\//) { print "Ceres outside gom/: " file; fail = 1 }
   }
   END {
     if (!fail) print "include rules hold for " count " headers"

@@ -24,6 +24,7 @@ cases=(
   'rotation.hpp|#include <fstream>|core header touches files or I/O libraries: rotation.hpp'
   'stats/measures.hpp|#include <ceres/ceres.h>|Ceres outside gom/: stats/measures.hpp'
   'gaitkin.hpp|#include "gaitkin/gom.hpp"|core header includes io/ or gom/: gaitkin.hpp'
+  'gom.hpp|#include <ceres/ceres.h>|Ceres outside gom/: gom.hpp'
   'trial.hpp|#include "gaitkin/pig/lower_body.hpp"|trial.hpp (foundation) includes'
 )
 for c in "${cases[@]}"; do

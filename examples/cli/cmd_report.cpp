@@ -15,6 +15,7 @@
 #include "gaitkin/io/report.hpp"
 #include "gaitkin/io/trial_io.hpp"
 #include "gaitkin/pig.hpp"
+#include "gaitkin/signal/cycles.hpp"
 #include "gaitkin/signal/gap_fill.hpp"
 #include "gaitkin/version.hpp"
 

@@ -62,9 +62,9 @@ int usage_error(const CLI::App& app, const std::string& what, bool top_level = f
 // below 64 MB (for every arena: `batch`'s workers may keep that much freed memory each); the
 // heap from the first 2 MB boundary above what growing it wrote is marked MADV_HUGEPAGE, and
 // the address space below that boundary (about 2 MB at most, never touched beyond its first
-// pages) is taken once, so the trial's arrays start above it. Where the kernel gives no huge
-// page, this changes nothing; where the heap did not grow by brk (the probe outside the new
-// break), nothing is marked.
+// pages and the one at the header growing it wrote) is taken once, so the trial's arrays start
+// above it. Where the kernel gives no huge page, this changes nothing; where the heap did not
+// grow by brk (the block outside the new break), nothing is marked.
 // Kept for the process's life (volatile: the store, so the malloc() before it, is not elided as
 // a write nothing reads).
 void* volatile heap_below_boundary = nullptr;
@@ -75,29 +75,27 @@ void heap_in_huge_pages() {
       !mallopt(M_TOP_PAD, 16 << 20))
     return;
   const auto old_break = reinterpret_cast<std::uintptr_t>(::sbrk(0));
-  // A block just larger than the heap's free top (mallinfo2's keepcost) grows the heap by the
-  // pad; taking it writes the new top's header just past it, before anything is marked, so the
-  // 2 MB range holding that header has a 4 KiB page and gets no huge page: the marked range
-  // starts above it (volatile: the pair is not elided; freed back into the top).
+  // A block just larger than the heap's free top (mallinfo2's keepcost) is taken from the top
+  // and grows the heap by the pad; taking it writes the new top's header just past it, before
+  // anything is marked, so the 2 MB range holding that header has a 4 KiB page and gets no huge
+  // page: the marked range starts above it. Given back, the block is the top's start again
+  // (volatile: the pair is not elided).
   const std::size_t size = mallinfo2().keepcost + (64u << 10);
   void* volatile grow = std::malloc(size);
-  const auto written = reinterpret_cast<std::uintptr_t>(grow) + size + 64;
+  const auto here = reinterpret_cast<std::uintptr_t>(grow);
+  const auto written = here + size + 64;
   std::free(grow);
-  // Where the heap's free top now starts: a block taken there and given back at the end.
-  void* probe = std::malloc(16);
-  const auto here = reinterpret_cast<std::uintptr_t>(probe);
   const auto new_break = reinterpret_cast<std::uintptr_t>(::sbrk(0));
-  const std::uintptr_t lo = (std::max(here, written) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t lo = (written + huge - 1) & ~(huge - 1);
   const std::uintptr_t hi = new_break & ~(huge - 1);
-  // The probe must be the top of the brk heap grown above (a few hundred KB of its old top may
-  // lie below the old break), with a whole huge page above the boundary; else nothing is
-  // marked. Marked before the block below the boundary is taken: taking it writes the heap's
-  // top header at the boundary, and a 2 MB range with a 4 KiB page in it gets no huge page.
-  const bool grown = new_break >= old_break + (4u << 20) && here + (16u << 20) >= old_break &&
-                     here < new_break && hi >= lo + huge;
+  // The block must have come from the top of the brk heap it grew (a few hundred KB of the old
+  // top may lie below the old break), with a whole huge page above the boundary; else nothing
+  // is marked. Marked before the block below the boundary is taken from the top's start:
+  // taking it writes the top's header just below the boundary.
+  const bool grown = grow != nullptr && new_break >= old_break + (4u << 20) &&
+                     here + (16u << 20) >= old_break && here < new_break && hi >= lo + huge;
   const bool marked = grown && ::madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE) == 0;
-  std::free(probe);
-  if (marked && lo - here > 64) heap_below_boundary = std::malloc(lo - here - 32);
+  if (marked) heap_below_boundary = std::malloc(lo - here - 32);
 #endif
 }
 

@@ -4,7 +4,7 @@
 /// the Plug-in-Gait lower body as a chain model. Not the Ceres path: a program that solves
 /// with Ceres (Method::Ceres, solve_frame_ceres(), a robust loss or bounds) includes
 /// "gaitkin/gom/residuals.hpp" as well and links Ceres (target gaitkin::gom); the umbrella
-/// needs neither (docs/gom.md, "Headers").
+/// needs neither (docs/gom.md, first section).
 #pragma once
 
 #include "gaitkin/gom/baseline.hpp"

@@ -1,8 +1,8 @@
 /// @file signal/cycles.hpp
 /// Per-cycle work on a trial with gait events: spatiotemporal parameters per side and cycle
-/// and their means, time normalisation of a signal onto each cycle (0..100 %), cycle
-/// statistics (mean and SD per normalised point, across cycles and across trials), and a
-/// table's columns cut into each side's cycles (cut_cycles()).
+/// and their means, time normalisation of a signal onto each cycle (0..100 %), and a table's
+/// columns cut into each side's cycles with their statistics (cut_cycles()). The types and the
+/// cycle statistics themselves (curve_stats(), across_trials()) are in signal/cycle_types.hpp.
 ///
 /// Definitions (Vicon Nexus / Plug-in-Gait "Gait Cycle Parameters", Perry 1992): a cycle of
 /// side X runs from a foot strike of X to the next foot strike of X (gait_cycles()).

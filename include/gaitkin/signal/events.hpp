@@ -1,8 +1,9 @@
 /// @file signal/events.hpp
 /// Gait events (foot strike, foot off per side) read from a trial's C3D EVENT group or
 /// detected from the foot markers relative to the sacrum along the direction of progression
-/// (Zeni, Richards & Higginson 2008, Gait & Posture 27(4):710-714), and gait cycles from one
-/// foot strike to the next of the same side.
+/// (Zeni, Richards & Higginson 2008, Gait & Posture 27(4):710-714), from force plates and
+/// foot switches, and propagated between trials. The event and cycle types, and gait_cycles()
+/// (one foot strike to the next of the same side), are in signal/cycle_types.hpp.
 ///
 /// Frames are the file's own frame numbers (Trial::first_frame for the first sample) and may
 /// be fractional; times follow the C3D EVENT convention, seconds with frame 1 at 0 s:

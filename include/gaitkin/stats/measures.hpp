@@ -88,7 +88,8 @@ inline double z_for(double confidence) {
 }
 
 /// The mean of `v`, summed in order (NaN when empty). The statistics
-/// here are written as loops, not Eigen reductions: the same sums, and a translation unit
+/// here are written as loops, not Eigen reductions: the same formulas (rounded in a different
+/// order than Eigen's vectorised sums), and a translation unit
 /// that includes this header does not instantiate Eigen's dynamic-size reduction kernels
 /// (docs/performance.md, "Header compile cost").
 inline double mean(const Eigen::Ref<const Eigen::VectorXd>& v) {
