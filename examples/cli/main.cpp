@@ -2,7 +2,6 @@
 // its own file (cmd_<name>.cpp) and adds itself with its options (the shared ones come from
 // cli.hpp). Errors print one line on stderr: exit 2 for a usage error (whatever CLI11's own
 // exit code), 1 for anything else; --help and --version print on stdout and exit 0.
-#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
