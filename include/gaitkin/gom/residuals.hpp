@@ -90,8 +90,9 @@ inline constexpr int kCeresStride = 4;
 /// Caller owns it (or the Problem does).
 ///
 /// Why not fixed-size ceres::AutoDiffCostFunction for the built-in sizes (until session 12):
-/// on the 18- to 24-coordinate models it was 1.7-2.7 times slower than this (Jets of 18-24
-/// derivatives through the whole forward kinematics, against passes of 4), and its five sizes
+/// on the 18- to 24-coordinate models it was 1.5 times slower than this in one binary (the same
+/// Problem reused, bench_gom; 1.8-2.6 times between the two builds), Jets of 18-24 derivatives
+/// going through the whole forward kinematics against passes of 4, and its five sizes
 /// of two residuals cost 4 s of compile time in every program that includes this header
 /// (docs/performance.md, "Global optimisation").
 inline ceres::CostFunction* make_marker_cost(const Model& model, int marker,
