@@ -282,6 +282,11 @@ TEST_CASE("analytic J^T W J and J^T W r equal those of automatic differentiation
   std::uniform_real_distribution<double> u(-0.6, 0.6);
   std::vector<double> q(n);
   for (int k = 0; k < n; ++k) q[k] = model.is_translation(k) ? 100.0 * u(rng) : u(rng);
+  // a subject 100 m from the lab origin: the normal equations' sums must not lose precision
+  // (taken about the lab origin, J^T W J would be off by 3e-12 of its largest entry here)
+  const double far = GENERATE(0.0, 1e5);
+  q[0] += far;
+  q[2] -= 0.5 * far;
   std::vector<double> meas(3 * model.marker_count());
   gom::marker_positions(model, q.data(), meas.data());
   for (double& v : meas) v += 20.0 * u(rng);  // residuals far from zero
@@ -310,8 +315,63 @@ TEST_CASE("analytic J^T W J and J^T W r equal those of automatic differentiation
                         d.marker_lab.data());
   gom::detail::normal_equations(model, d);
   const Eigen::MatrixXd Ha = d.H.selfadjointView<Eigen::Upper>();
-  CHECK((Ha - H).cwiseAbs().maxCoeff() <= 1e-9 * H.cwiseAbs().maxCoeff());
+  CHECK((Ha - H).cwiseAbs().maxCoeff() <= 1e-13 * H.cwiseAbs().maxCoeff());
   CHECK((d.g - g).cwiseAbs().maxCoeff() <= 1e-9 * g.cwiseAbs().maxCoeff());
+}
+
+TEST_CASE("the tree-ordered Cholesky solves like Eigen's LLT and refuses what is not definite",
+          "[gom][cholesky]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // (1) J^T W J of each built-in model, damped as the solver damps it: the tree's zeros.
+  for (const JointType knee : {JointType::Hinge, JointType::Ball})
+    for (const JointType ankle : {JointType::Universal, JointType::Ball}) {
+      const gom::Model model = gom::lower_body_model(knee, ankle);
+      const int n = model.dof_count();
+      std::vector<double> q(n);
+      for (int k = 0; k < n; ++k) q[k] = model.is_translation(k) ? 100.0 * u(rng) : 0.5 * u(rng);
+      std::vector<double> meas(3 * model.marker_count());
+      gom::marker_positions(model, q.data(), meas.data());
+      for (double& v : meas) v += 5.0 * u(rng);
+      gom::Data d(model);
+      gom::set_measured_markers(model, d, meas.data());
+      gom::detail::evaluate(model, d, q.data(), d.poses.data(), d.dof_axis.data(),
+                            d.dof_point.data(), d.marker_lab.data());
+      gom::detail::normal_equations(model, d);
+      Eigen::MatrixXd full = d.H.selfadjointView<Eigen::Upper>();
+      full.diagonal() *= 1.0 + 1e-3;
+      const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+      const Eigen::VectorXd expected = full.llt().solve(b);
+      Eigen::MatrixXd A = full.triangularView<Eigen::Upper>();
+      Eigen::VectorXd x = b;
+      REQUIRE(gom::detail::cholesky_solve_upper(A, x));
+      CHECK((x - expected).norm() <= 1e-9 * expected.norm());
+      // the factor has no fill-in: a zero of J^T W J (left hip with right hip) stays zero
+      const int l = model.segment(model.find_segment("Lthigh")).first_dof;
+      const int r = model.segment(model.find_segment("Rthigh")).first_dof;
+      CHECK(full(l, r) == 0.0);
+      CHECK(A(l, r) == 0.0);
+    }
+  // (2) a dense symmetric positive definite matrix: no zero to skip
+  const int n = 9;
+  Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return u(rng); });
+  const Eigen::MatrixXd spd = M * M.transpose() + Eigen::MatrixXd::Identity(n, n);
+  const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return u(rng); });
+  Eigen::MatrixXd A = spd;
+  Eigen::VectorXd x = b;
+  REQUIRE(gom::detail::cholesky_solve_upper(A, x));
+  CHECK((spd * x - b).norm() <= 1e-12 * b.norm() * spd.norm());
+  const Eigen::MatrixXd U = A.triangularView<Eigen::Upper>();
+  CHECK((U * U.transpose() - spd).cwiseAbs().maxCoeff() <= 1e-12 * spd.cwiseAbs().maxCoeff());
+  // (3) indefinite, singular and NaN matrices are refused
+  Eigen::MatrixXd indefinite = spd;
+  indefinite(2, 2) = -1.0;
+  CHECK_FALSE(gom::detail::cholesky_factor_upper(indefinite));
+  Eigen::MatrixXd singular = Eigen::MatrixXd::Ones(n, n);
+  CHECK_FALSE(gom::detail::cholesky_factor_upper(singular));
+  Eigen::MatrixXd nan = spd;
+  nan(0, 0) = kNaN;
+  CHECK_FALSE(gom::detail::cholesky_factor_upper(nan));
 }
 
 // ---- recovering the truth ---------------------------------------------------

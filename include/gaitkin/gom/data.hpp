@@ -34,9 +34,8 @@ struct Data {
         sqrt_weight(model.marker_count(), 0.0),
         subtree_observed(model.segment_count(), 0),
         jac_columns(3 * static_cast<std::size_t>(model.dof_count()), 0.0),
-        chain_H(static_cast<std::size_t>(model.dof_count()) * model.dof_count(), 0.0),
-        chain_g(static_cast<std::size_t>(model.dof_count()), 0.0),
-        segment_markers(model.segment_count()),
+        twists(6 * static_cast<std::size_t>(model.dof_count()), 0.0),
+        subtree_sums(kSubtreeSums * model.segment_count(), 0.0),
         H(model.dof_count(), model.dof_count()),
         A(model.dof_count(), model.dof_count()),
         g(model.dof_count()),
@@ -46,11 +45,8 @@ struct Data {
         dof_is_translation(model.dof_count(), 0),
         dof_count(model.dof_count()) {
     for (int k = 0; k < model.dof_count(); ++k) dof_is_translation[k] = model.is_translation(k);
-    for (std::size_t m = 0; m < model.marker_count(); ++m) {
+    for (std::size_t m = 0; m < model.marker_count(); ++m)
       sqrt_weight[m] = std::sqrt(model.markers()[m].weight);
-      segment_markers[static_cast<std::size_t>(model.markers()[m].segment)].push_back(
-          static_cast<int>(m));
-    }
   }
 
   std::vector<SegmentFramed> poses;        ///< lab pose of every segment at the current q
@@ -67,13 +63,15 @@ struct Data {
   std::vector<double> sqrt_weight;    ///< sqrt of each marker's weight
   std::vector<unsigned char> subtree_observed;  ///< segment or a descendant has a marker
   std::vector<double> jac_columns;              ///< one marker's 3 x chain Jacobian (internal)
-  std::vector<double> chain_H, chain_g;  ///< one segment's J^T W J and J^T W r in chain order
-  std::vector<std::vector<int>> segment_markers;  ///< the markers of each segment
-  Eigen::MatrixXd H;                              ///< J^T W J (upper triangle) at q
-  Eigen::MatrixXd A;                              ///< H + damping, factorised in place (internal)
-  Eigen::VectorXd g;                              ///< gradient J^T W r at q
-  Eigen::VectorXd dx;                             ///< last step
-  Eigen::VectorXd q_trial, diag;                  ///< candidate q, damping diagonal (internal)
+  /// Doubles per segment in subtree_sums: W, S1 (3), S2 (6), sum w p x r (3), sum w r (3).
+  static constexpr std::size_t kSubtreeSums = 16;
+  std::vector<double> twists;        ///< per coordinate its Jacobian twist (w, v) (internal)
+  std::vector<double> subtree_sums;  ///< per segment its subtree's marker sums (internal)
+  Eigen::MatrixXd H;                 ///< J^T W J (upper triangle) at q
+  Eigen::MatrixXd A;                 ///< H + damping, factorised in place (internal)
+  Eigen::VectorXd g;                 ///< gradient J^T W r at q
+  Eigen::VectorXd dx;                ///< last step
+  Eigen::VectorXd q_trial, diag;     ///< candidate q, damping diagonal (internal)
   std::vector<unsigned char> dof_is_translation;  ///< 1 for a free joint's translations
   int dof_count = 0;
 };

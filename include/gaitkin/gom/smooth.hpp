@@ -413,9 +413,8 @@ inline SmoothResult smooth_frames(const Model& model, const std::vector<double>&
     if (!sampled) return false;
     detail::normal_equations(model, d);
     if (!invert) return false;
-    for (int j = 0; j < n; ++j)  // lower triangle of H from d.H's upper
-      for (int i = j; i < n; ++i) H(i, j) = d.H(j, i);
-    if (!detail::cholesky_factor_lower(H)) return false;
+    H = d.H;  // its upper triangle
+    if (!detail::cholesky_factor_upper(H)) return false;
     Hinv.setZero();
     for (int k = 0; k < n; ++k) {
       Hinv(k, k) = 1.0;

@@ -11,7 +11,8 @@
 /// - solve_frame(): a hand-written Levenberg-Marquardt on the normal equations with the
 ///   analytic Jacobian: d p_m / d q_k = axis_k x (p_m - centre_k) for a rotation, the axis
 ///   itself for a translation, and zero unless coordinate k moves the marker's segment
-///   (Model::chain_dofs), so J^T W J is accumulated over each marker's chain only. The trust
+///   (Model::chain_dofs), so J^T W J comes from sums over each segment's subtree of markers
+///   (normal_equations()) and its Cholesky factor has no fill-in on the tree. The trust
 ///   region update is Ceres's (Nielsen's rule, diagonal of J^T J clamped to [1e-6, 1e32]), and
 ///   so are the stopping rules, applied no more loosely: a step that meets the parameter or
 ///   function tolerance is still taken when it lowers the cost, where Ceres stops before it.
@@ -105,45 +106,77 @@ inline const std::vector<int>& marker_jacobian(const Model& model, const Data& d
 }
 
 /// Upper triangle of H = J^T W J and g = J^T W r at the state in d.poses, d.dof_axis, ...
-/// The markers of one segment share its chain of coordinates: their products are summed in
-/// chain order in a small dense block (contiguous, so the compiler vectorises it) that is added
-/// into H once per segment, not once per marker.
+///
+/// Every column of J is a twist: coordinate k moves a point p (taken from the root's origin o,
+/// which keeps the sums below small in any lab) at J_k(p) = w_k x p + v_k, with w_k the unit
+/// axis and v_k = (c_k - o) x w_k for a rotation about an axis through c_k, and w_k = 0, v_k the
+/// direction for a translation. A marker depends on coordinates a and b exactly when its segment
+/// lies in the subtree of the segment of the deeper of the two, so with that subtree's sums over
+/// its measured markers W = sum w_m, S1 = sum w_m p_m, S2 = sum w_m p_m p_m^T, K = tr(S2) I - S2:
+///
+///     H_ab = w_a . (K w_b + S1 x v_b) + v_a . (w_b x S1 + W v_b)
+///     g_a  = w_a . sum w_m p_m x r_m + v_a . sum w_m r_m        (r_m = predicted - measured)
+///
+/// A few operations per marker and per pair of coordinates, where forming each marker's
+/// 3 x chain Jacobian costs a chain-squared product per marker (twice the work on `noisy`).
 inline void normal_equations(const Model& model, Data& d) {
+  constexpr std::size_t kSums = Data::kSubtreeSums;
+  const std::size_t segments = model.segment_count();
+  double* sums = d.subtree_sums.data();
+  std::fill(sums, sums + segments * kSums, 0.0);
+  const Eigen::Vector3d o = d.poses[0].p_lab_origin;
+  for (std::size_t m = 0; m < model.marker_count(); ++m) {
+    if (!d.valid[m]) continue;
+    const double w = model.markers()[m].weight;
+    const Eigen::Vector3d p = d.marker_lab[m] - o;
+    const Eigen::Vector3d r = d.marker_lab[m] - d.measured[m];
+    const Eigen::Vector3d wp = w * p;
+    const Eigen::Vector3d t = wp.cross(r);
+    double* s = sums + kSums * static_cast<std::size_t>(model.markers()[m].segment);
+    s[0] += w;
+    s[1] += wp.x(), s[2] += wp.y(), s[3] += wp.z();
+    s[4] += wp.x() * p.x(), s[5] += wp.x() * p.y(), s[6] += wp.x() * p.z();
+    s[7] += wp.y() * p.y(), s[8] += wp.y() * p.z(), s[9] += wp.z() * p.z();
+    s[10] += t.x(), s[11] += t.y(), s[12] += t.z();
+    s[13] += w * r.x(), s[14] += w * r.y(), s[15] += w * r.z();
+  }
+  for (std::size_t i = segments; i-- > 1;) {  // children after parents: subtree sums
+    const double* c = sums + kSums * i;
+    double* p = sums + kSums * static_cast<std::size_t>(model.segment(i).parent);
+    for (std::size_t j = 0; j < kSums; ++j) p[j] += c[j];
+  }
+  const int n = model.dof_count();
+  double* tw = d.twists.data();
+  for (int k = 0; k < n; ++k) {
+    Eigen::Map<Eigen::Vector3d> w(tw + 6 * k), v(tw + 6 * k + 3);
+    if (d.dof_is_translation[k]) {
+      w.setZero();
+      v = d.dof_axis[k];
+    } else {
+      w = d.dof_axis[k];
+      v = (d.dof_point[k] - o).cross(d.dof_axis[k]);
+    }
+  }
   d.H.setZero();
-  d.g.setZero();
-  double* cols = d.jac_columns.data();
-  double* Hl = d.chain_H.data();
-  double* gl = d.chain_g.data();
-  const Eigen::Index rows = d.H.rows();
-  for (std::size_t s = 0; s < model.segment_count(); ++s) {
-    const std::vector<int>& chain = model.chain_dofs(s);
-    const std::size_t k = chain.size();
-    bool any = false;
-    for (const int mi : d.segment_markers[s]) {
-      const std::size_t m = static_cast<std::size_t>(mi);
-      if (!d.valid[m]) continue;
-      if (!any) {
-        std::fill(Hl, Hl + k * k, 0.0);
-        std::fill(gl, gl + k, 0.0);
-        any = true;
-      }
-      const Eigen::Vector3d r = d.sqrt_weight[m] * (d.marker_lab[m] - d.measured[m]);
-      marker_jacobian(model, d, m, cols);
-      for (std::size_t a = 0; a < k; ++a)
-        gl[a] += cols[3 * a] * r.x() + cols[3 * a + 1] * r.y() + cols[3 * a + 2] * r.z();
-      for (std::size_t b = 0; b < k; ++b) {
-        double* row = Hl + b * k;
-        const double xb = cols[3 * b], yb = cols[3 * b + 1], zb = cols[3 * b + 2];
-        for (std::size_t a = 0; a <= b; ++a)
-          row[a] += cols[3 * a] * xb + cols[3 * a + 1] * yb + cols[3 * a + 2] * zb;
-      }
+  for (int b = 0; b < n; ++b) {
+    const std::size_t seg = static_cast<std::size_t>(model.dof_segment(b));
+    const double* s = sums + kSums * seg;
+    const Eigen::Map<const Eigen::Vector3d> S1(s + 1), torque(s + 10), force(s + 13);
+    Eigen::Matrix3d K;
+    K << s[7] + s[9], -s[5], -s[6], -s[5], s[4] + s[9], -s[8], -s[6], -s[8], s[4] + s[7];
+    const Eigen::Map<const Eigen::Vector3d> wb(tw + 6 * b), vb(tw + 6 * b + 3);
+    double y[6];
+    Eigen::Map<Eigen::Vector3d> yw(y), yv(y + 3);
+    yw = K * wb + S1.cross(vb);
+    yv = wb.cross(S1) + s[0] * vb;
+    double* Hcol = d.H.data() + static_cast<std::ptrdiff_t>(b) * n;
+    for (const int a : model.chain_dofs(seg)) {
+      if (a > b) break;
+      const double* xa = tw + 6 * a;
+      Hcol[a] =
+          xa[0] * y[0] + xa[1] * y[1] + xa[2] * y[2] + xa[3] * y[3] + xa[4] * y[4] + xa[5] * y[5];
     }
-    if (!any) continue;
-    for (std::size_t b = 0; b < k; ++b) {
-      double* Hcol = d.H.data() + static_cast<std::ptrdiff_t>(chain[b]) * rows;
-      for (std::size_t a = 0; a <= b; ++a) Hcol[chain[a]] += Hl[b * k + a];
-      d.g[chain[b]] += gl[b];
-    }
+    d.g[b] = wb.dot(torque) + vb.dot(force);
   }
 }
 
@@ -153,52 +186,56 @@ inline void subtract_scaled(double* __restrict__ y, const double* __restrict__ x
   for (std::size_t i = 0; i < n; ++i) y[i] -= a * x[i];
 }
 
-/// Cholesky A = L L^T of the lower triangle of A, which it overwrites with L. Right-looking
-/// (outer-product) form: every update is a column axpy, contiguous and without a serial
-/// dependency chain, which matters at n = 18 (the dot-product form was latency-bound). Returns
-/// false when A is not numerically positive definite.
-inline bool cholesky_factor_lower(Eigen::MatrixXd& A) {
+/// Cholesky A = U U^T (U upper triangular) of the upper triangle of A, which it overwrites with
+/// U, eliminating the last coordinate first. For a kinematic tree whose coordinates are numbered
+/// parents before children (gom::Model), J^T W J couples a coordinate with its chain and its
+/// descendants only, so eliminating descendants first creates no fill-in: column k of U is zero
+/// outside k's chain, the updates skip those columns, and the two legs never meet. (Pelvis first,
+/// the L L^T form filled the legs' cross block and did about twice the work.) Right-looking:
+/// every update is a contiguous column axpy without a serial dependency chain. Returns false
+/// when A is not numerically positive definite.
+inline bool cholesky_factor_upper(Eigen::MatrixXd& A) {
   const int n = static_cast<int>(A.rows());
   double* a = A.data();
-  for (int k = 0; k < n; ++k) {
+  for (int k = n - 1; k >= 0; --k) {
     double* ck = a + static_cast<std::ptrdiff_t>(k) * n;
     if (!(ck[k] > 0.0)) return false;
     const double d = std::sqrt(ck[k]);
     ck[k] = d;
     const double inv = 1.0 / d;
-    for (int i = k + 1; i < n; ++i) ck[i] *= inv;
-    for (int j = k + 1; j < n; ++j) {
-      const double ljk = ck[j];
-      if (ljk == 0.0) continue;
-      double* cj = a + static_cast<std::ptrdiff_t>(j) * n;
-      subtract_scaled(cj + j, ck + j, ljk, static_cast<std::size_t>(n - j));
+    for (int i = 0; i < k; ++i) ck[i] *= inv;
+    for (int j = 0; j < k; ++j) {
+      const double ujk = ck[j];
+      if (ujk == 0.0) continue;
+      subtract_scaled(a + static_cast<std::ptrdiff_t>(j) * n, ck, ujk,
+                      static_cast<std::size_t>(j + 1));
     }
   }
   return true;
 }
 
-/// Solves L L^T x = b in place (x overwrites b) with the factor of cholesky_factor_lower().
-inline void cholesky_solve_factored(const Eigen::MatrixXd& L, double* b) {
-  const int n = static_cast<int>(L.rows());
-  const double* a = L.data();
-  for (int k = 0; k < n; ++k) {  // L y = b
+/// Solves U U^T x = b in place (x overwrites b) with the factor of cholesky_factor_upper().
+inline void cholesky_solve_factored(const Eigen::MatrixXd& U, double* b) {
+  const int n = static_cast<int>(U.rows());
+  const double* a = U.data();
+  for (int k = n - 1; k >= 0; --k) {  // U y = b
     const double* ck = a + static_cast<std::ptrdiff_t>(k) * n;
     const double yk = b[k] / ck[k];
     b[k] = yk;
-    for (int i = k + 1; i < n; ++i) b[i] -= ck[i] * yk;
+    subtract_scaled(b, ck, yk, static_cast<std::size_t>(k));
   }
-  for (int k = n - 1; k >= 0; --k) {  // L^T x = y
+  for (int k = 0; k < n; ++k) {  // U^T x = y
     const double* ck = a + static_cast<std::ptrdiff_t>(k) * n;
     double s = b[k];
-    for (int i = k + 1; i < n; ++i) s -= ck[i] * b[i];
+    for (int i = 0; i < k; ++i) s -= ck[i] * b[i];
     b[k] = s / ck[k];
   }
 }
 
-/// Solves A x = b in place (x overwrites b) by Cholesky A = L L^T of the lower triangle of A,
-/// which it overwrites with L. Returns false when A is not numerically positive definite.
-inline bool cholesky_solve_lower(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
-  if (!cholesky_factor_lower(A)) return false;
+/// Solves A x = b in place (x overwrites b) by Cholesky A = U U^T of the upper triangle of A,
+/// which it overwrites with U. Returns false when A is not numerically positive definite.
+inline bool cholesky_solve_upper(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+  if (!cholesky_factor_upper(A)) return false;
   cholesky_solve_factored(A, b.data());
   return true;
 }
@@ -294,14 +331,14 @@ inline FrameSummary solve_frame(const Model& model, Data& d, const double* marke
     if (out.iterations >= opt.max_iterations) break;
     ++out.iterations;
     for (int k = 0; k < n; ++k) d.diag[k] = std::clamp(d.H(k, k), 1e-6, 1e32);
-    for (int j = 0; j < n; ++j) {  // lower triangle of H + mu D, from H's upper triangle
+    for (int j = 0; j < n; ++j) {  // upper triangle of H + mu D
       const double* h = d.H.data() + static_cast<std::ptrdiff_t>(j) * n;
       double* col = d.A.data() + static_cast<std::ptrdiff_t>(j) * n;
+      std::copy(h, h + j, col);
       col[j] = h[j] + mu * d.diag[j];
-      for (int i = j + 1; i < n; ++i) col[i] = d.H(j, i);
     }
     d.dx = -d.g;
-    if (!detail::cholesky_solve_lower(d.A, d.dx)) {
+    if (!detail::cholesky_solve_upper(d.A, d.dx)) {
       mu *= nu;
       nu *= 2.0;
       if (mu > 1e32) out.status = SolveStatus::Failed;
