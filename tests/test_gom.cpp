@@ -266,9 +266,49 @@ TEST_CASE("forward kinematics follows the synthetic data set's pose conventions"
 
 // ---- analytic Jacobian --------------------------------------------------------
 
+/// J^T W J and J^T W r at q by automatic differentiation (ceres::Jet) over the markers whose
+/// measurement is finite, and the analytic normal_equations() at the same state.
+struct NormalEquations {
+  Eigen::MatrixXd H, H_analytic;  ///< both full (symmetric)
+  Eigen::VectorXd g, g_analytic;
+};
+NormalEquations both_normal_equations(const gom::Model& model, const std::vector<double>& q,
+                                      const std::vector<double>& meas) {
+  using Jet = ceres::Jet<double, 24>;
+  const int n = model.dof_count();
+  REQUIRE(n <= 24);
+  std::vector<Jet> qj(n);
+  for (int k = 0; k < n; ++k) qj[k] = Jet(q[k], k);
+  std::vector<Jet> pj(3 * model.marker_count());
+  gom::marker_positions(model, qj.data(), pj.data());
+  NormalEquations out;
+  out.H = Eigen::MatrixXd::Zero(n, n);
+  out.g = Eigen::VectorXd::Zero(n);
+  for (std::size_t m = 0; m < model.marker_count(); ++m) {
+    if (!Eigen::Map<const Eigen::Vector3d>(meas.data() + 3 * m).allFinite()) continue;
+    const double w = model.markers()[m].weight;
+    for (int a = 0; a < 3; ++a) {
+      const Eigen::VectorXd J = pj[3 * m + a].v.head(n);
+      out.H += w * J * J.transpose();
+      out.g += w * J * (pj[3 * m + a].a - meas[3 * m + a]);
+    }
+  }
+  gom::Data d(model);
+  bool ok = false;
+  gom::set_measured_markers(model, d, meas.data(), &ok);
+  REQUIRE(ok);
+  d.H.setConstant(kNaN);  // an entry normal_equations() forgets to write shows
+  gom::detail::evaluate(model, d, q.data(), d.poses.data(), d.dof_axis.data(), d.dof_point.data(),
+                        d.marker_lab.data());
+  gom::detail::normal_equations(model, d);
+  REQUIRE(d.H.allFinite());
+  out.H_analytic = d.H.selfadjointView<Eigen::Upper>();
+  out.g_analytic = d.g;
+  return out;
+}
+
 TEST_CASE("analytic J^T W J and J^T W r equal those of automatic differentiation",
           "[gom][jacobian]") {
-  using Jet = ceres::Jet<double, 24>;
   const JointType knee = GENERATE(JointType::Hinge, JointType::Ball);
   const JointType ankle = GENERATE(JointType::Universal, JointType::Ball);
   const gom::Model base = gom::lower_body_model(knee, ankle);
@@ -291,32 +331,59 @@ TEST_CASE("analytic J^T W J and J^T W r equal those of automatic differentiation
   gom::marker_positions(model, q.data(), meas.data());
   for (double& v : meas) v += 20.0 * u(rng);  // residuals far from zero
   meas[3 * 5] = kNaN;                         // one marker missing: no residual
-  // autodiff
-  std::vector<Jet> qj(n);
-  for (int k = 0; k < n; ++k) qj[k] = Jet(q[k], k);
-  std::vector<Jet> pj(3 * model.marker_count());
-  gom::marker_positions(model, qj.data(), pj.data());
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
-  for (std::size_t m = 0; m < model.marker_count(); ++m) {
-    if (std::isnan(meas[3 * m])) continue;
-    for (int a = 0; a < 3; ++a) {
-      const double w = model.markers()[m].weight;
-      const Eigen::VectorXd J = pj[3 * m + a].v.head(n);
-      H += w * J * J.transpose();
-      g += w * J * (pj[3 * m + a].a - meas[3 * m + a]);
-    }
-  }
-  gom::Data d(model);
-  bool ok = false;
-  gom::set_measured_markers(model, d, meas.data(), &ok);
-  REQUIRE(ok);
-  gom::detail::evaluate(model, d, q.data(), d.poses.data(), d.dof_axis.data(), d.dof_point.data(),
-                        d.marker_lab.data());
-  gom::detail::normal_equations(model, d);
-  const Eigen::MatrixXd Ha = d.H.selfadjointView<Eigen::Upper>();
+  const NormalEquations e = both_normal_equations(model, q, meas);
+  const Eigen::MatrixXd &H = e.H, &Ha = e.H_analytic;
   CHECK((Ha - H).cwiseAbs().maxCoeff() <= 1e-13 * H.cwiseAbs().maxCoeff());
-  CHECK((d.g - g).cwiseAbs().maxCoeff() <= 1e-9 * g.cwiseAbs().maxCoeff());
+  CHECK((e.g_analytic - e.g).cwiseAbs().maxCoeff() <= 1e-9 * e.g.cwiseAbs().maxCoeff());
+}
+TEST_CASE("analytic J^T W J equals automatic differentiation on a tree of every joint type",
+          "[gom][jacobian]") {
+  // root free; a ball child with a fixed grandchild; a free joint below the root; a hinge
+  // without markers whose universal child has them; a zero-weight and a NaN marker
+  auto seg = [](const char* name, int parent, JointType j, Eigen::Vector3d offset,
+                std::vector<gom::JointAxis> axes = {}) {
+    gom::Segment s;
+    s.name = name;
+    s.parent = parent;
+    s.joint = j;
+    s.offset_mm = offset;
+    s.axes = std::move(axes);
+    return s;
+  };
+  const std::vector<gom::Segment> segs = {
+      seg("root", -1, JointType::Free, {0, 0, 0}),
+      seg("ball", 0, JointType::Ball, {10, 200, -30},
+          {{Axis::X, -1.0}, {Axis::Z, 1.0}, {Axis::Y, -1.0}}),
+      seg("fixed", 1, JointType::Fixed, {0, 150, 40}),
+      seg("free", 0, JointType::Free, {-80, -20, 60}),
+      seg("hinge", 0, JointType::Hinge, {50, -300, 0}, {{Axis::Y, 1.0}}),
+      seg("universal", 4, JointType::Universal, {0, -250, 20})};
+  std::vector<gom::Marker> mk;
+  const int on[] = {0, 0, 0, 1, 2, 2, 3, 3, 3, 5, 5, 5, 1};
+  for (std::size_t i = 0; i < std::size(on); ++i) {
+    const double x = static_cast<double>(i);
+    mk.push_back(
+        {"m" + std::to_string(i), on[i],
+         Eigen::Vector3d(40.0 * std::cos(1.7 * x), 60.0 * std::sin(0.9 * x), 25.0 * x - 100),
+         i == 4 ? 0.0 : 0.5 + 0.3 * static_cast<double>(i % 3)});
+  }
+  const gom::Model model(segs, mk);
+  const int n = model.dof_count();
+  REQUIRE(n == 6 + 3 + 6 + 1 + 2);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.8, 0.8);
+  std::vector<double> q(n);
+  for (int k = 0; k < n; ++k) q[k] = model.is_translation(k) ? 300.0 * u(rng) : u(rng);
+  std::vector<double> meas(3 * model.marker_count());
+  gom::marker_positions(model, q.data(), meas.data());
+  for (double& v : meas) v += 15.0 * u(rng);
+  meas[3 * 7 + 1] = kNaN;
+  const NormalEquations e = both_normal_equations(model, q, meas);
+  CHECK((e.H_analytic - e.H).cwiseAbs().maxCoeff() <= 1e-12 * e.H.cwiseAbs().maxCoeff());
+  CHECK((e.g_analytic - e.g).cwiseAbs().maxCoeff() <= 1e-12 * e.g.cwiseAbs().maxCoeff());
+  // the ball's and the free child's coordinates share no marker: exact zeros
+  CHECK(e.H(6, 9) == 0.0);
+  CHECK(e.H_analytic(6, 9) == 0.0);
 }
 
 TEST_CASE("the tree-ordered Cholesky solves like Eigen's LLT and refuses what is not definite",

@@ -107,18 +107,24 @@ inline const std::vector<int>& marker_jacobian(const Model& model, const Data& d
 
 /// Upper triangle of H = J^T W J and g = J^T W r at the state in d.poses, d.dof_axis, ...
 ///
-/// Every column of J is a twist: coordinate k moves a point p (taken from the root's origin o,
-/// which keeps the sums below small in any lab) at J_k(p) = w_k x p + v_k, with w_k the unit
-/// axis and v_k = (c_k - o) x w_k for a rotation about an axis through c_k, and w_k = 0, v_k the
-/// direction for a translation. A marker depends on coordinates a and b exactly when its segment
-/// lies in the subtree of the segment of the deeper of the two, so with that subtree's sums over
-/// its measured markers W = sum w_m, S1 = sum w_m p_m, S2 = sum w_m p_m p_m^T, K = tr(S2) I - S2:
+/// Every column of J is a twist: coordinate k moves a point p (taken from the root's origin
+/// o, so that where the subject stands in the lab does not matter) at J_k(p) = w_k x p + v_k,
+/// with w_k the unit axis and v_k = (c_k - o) x w_k for a rotation about an axis through c_k,
+/// and w_k = 0, v_k the direction for a translation. A marker depends on coordinates a and b
+/// exactly when its segment lies in the subtree of the segment of the deeper of the two. With
+/// that subtree's sums over its measured markers, W = sum w_m, S1 = sum w_m p_m,
+/// S2 = sum w_m p_m p_m^T and K = tr(S2) I - S2:
 ///
 ///     H_ab = w_a . (K w_b + S1 x v_b) + v_a . (w_b x S1 + W v_b)
 ///     g_a  = w_a . sum w_m p_m x r_m + v_a . sum w_m r_m        (r_m = predicted - measured)
 ///
 /// A few operations per marker and per pair of coordinates, where forming each marker's
 /// 3 x chain Jacobian costs a chain-squared product per marker (twice the work on `noisy`).
+/// H_ab is a difference of terms of size W |p - o|^2, so its rounding grows with the square of
+/// a subtree's distance from the root over its markers' spread: about 1e-16 of H's largest
+/// entry for a body, but a segment on a free joint a long way (100 m) from the root would get
+/// 1e-8 relative (harmless for the damped solve; the built-in models have one free joint, the
+/// root).
 inline void normal_equations(const Model& model, Data& d) {
   constexpr std::size_t kSums = Data::kSubtreeSums;
   const std::size_t segments = model.segment_count();
@@ -190,8 +196,9 @@ inline void subtract_scaled(double* __restrict__ y, const double* __restrict__ x
 /// U, eliminating the last coordinate first. For a kinematic tree whose coordinates are numbered
 /// parents before children (gom::Model), J^T W J couples a coordinate with its chain and its
 /// descendants only, so eliminating descendants first creates no fill-in: column k of U is zero
-/// outside k's chain, the updates skip those columns, and the two legs never meet. (Pelvis first,
-/// the L L^T form filled the legs' cross block and did about twice the work.) Right-looking:
+/// outside k's chain, the updates skip those columns, and the two legs' cross block stays
+/// exactly zero. (Pelvis first, the L L^T form filled that block: on the 18-coordinate model it
+/// ran 905 multiply-adds against 627 now, scalings aside.) Right-looking:
 /// every update is a contiguous column axpy without a serial dependency chain. Returns false
 /// when A is not numerically positive definite.
 inline bool cholesky_factor_upper(Eigen::MatrixXd& A) {
