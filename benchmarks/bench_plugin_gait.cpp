@@ -165,6 +165,22 @@ void BM_pig_run_trial_full(benchmark::State& state) {
 }
 BENCHMARK(BM_pig_run_trial_full)->Arg(0)->Arg(1)->ArgName("segments");
 
+// The same into one reused result (pig_run_trial's PigTrialResult& overload), as a loop over
+// an archive would run it: the columns are allocated once.
+void BM_pig_run_trial_full_reused(benchmark::State& state) {
+  const Fixture& fx = fixture();
+  gaitkin::PigTrialOptions o;
+  o.body = gaitkin::PigBody::Full;
+  o.segments = state.range(0) != 0;
+  gaitkin::PigTrialResult r;
+  for (auto _ : state) {
+    gaitkin::pig_run_trial(fx.model, fx.trial, o, r);
+    benchmark::DoNotOptimize(r.table.columns.back().back());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(fx.trial.frame_count()));
+}
+BENCHMARK(BM_pig_run_trial_full_reused)->Arg(0)->Arg(1)->ArgName("segments");
+
 // Baseline: the full body with every marker looked up by name in every frame.
 void BM_baseline_full_body_lookup_per_frame(benchmark::State& state) {
   const Fixture& fx = fixture();

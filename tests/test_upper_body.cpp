@@ -605,6 +605,78 @@ TEST_CASE("the upper body's per-frame path makes no heap allocation", "[upper_bo
   CHECK(std::isfinite(sum));
 }
 
+TEST_CASE("pig_run_trial into a reused result equals a fresh run and keeps its storage",
+          "[upper_body]") {
+  const Trial movement = io::read_c3d(kDir + "Movement_trial.c3d");
+  const Trial statik = io::read_c3d(kDir + "Static_trial.c3d");
+  REQUIRE(movement.frame_count() != statik.frame_count());
+  const PigModel model(test_vsk());
+  const auto same = [](const PigTrialResult& a, const PigTrialResult& b) {
+    REQUIRE(a.table.names == b.table.names);
+    REQUIRE(a.table.columns.size() == b.table.columns.size());
+    for (std::size_t c = 0; c < a.table.columns.size(); ++c) {
+      INFO(a.table.names[c]);
+      const std::vector<double>& x = a.table.columns[c];
+      const std::vector<double>& y = b.table.columns[c];
+      REQUIRE(x.size() == y.size());
+      for (std::size_t f = 0; f < x.size(); ++f)  // bit for bit, NaN where NaN
+        REQUIRE((x[f] == y[f] || (std::isnan(x[f]) && std::isnan(y[f]))));
+    }
+    CHECK(a.progression.R_lab_progression == b.progression.R_lab_progression);
+    CHECK(a.upper_progression.R_lab_progression.cwiseEqual(b.upper_progression.R_lab_progression)
+                  .count() +
+              a.upper_progression.R_lab_progression.array().isNaN().count() ==
+          9);
+    CHECK(a.frames.size() == b.frames.size());
+    CHECK(a.upper_frames.size() == b.upper_frames.size());
+    CHECK(a.bones.size() == b.bones.size());
+    CHECK(a.com_parts.size() == b.com_parts.size());
+    for (int i = 0; i < 2; ++i) {
+      const double p = a.lengths.foot_length_mm[static_cast<std::size_t>(i)];
+      const double q = b.lengths.foot_length_mm[static_cast<std::size_t>(i)];
+      CHECK((p == q || (std::isnan(p) && std::isnan(q))));
+    }
+    CHECK((a.lengths.head_size_mm == b.lengths.head_size_mm ||
+           (std::isnan(a.lengths.head_size_mm) && std::isnan(b.lengths.head_size_mm))));
+    CHECK((a.c7_thorax == b.c7_thorax || (a.c7_thorax.hasNaN() && b.c7_thorax.hasNaN())));
+    CHECK((a.l5_thorax == b.l5_thorax || (a.l5_thorax.hasNaN() && b.l5_thorax.hasNaN())));
+  };
+  PigTrialOptions full;
+  full.body = PigBody::Full;
+  PigTrialOptions full_segments = full;
+  full_segments.segments = true;
+  full_segments.keep_frames = true;
+  PigTrialOptions static_full = full_segments;
+  static_full.foot = PigFoot::Static;
+  PigTrialResult reused;
+  // a longer trial of another shape first, then each configuration over the same result
+  pig_run_trial(model, statik, static_full, reused);
+  same(reused, pig_run_trial(model, statik, static_full));
+  for (const PigTrialOptions& o : {full, PigTrialOptions{}, full_segments, full}) {
+    pig_run_trial(model, movement, o, reused);
+    same(reused, pig_run_trial(model, movement, o));
+  }
+  // once shaped, a run allocates none of the 128 columns, their names or the frames' parts
+  // (what remains are the marker lookups' names, a few dozen, whatever the trial's length)
+  std::size_t rows = 0;
+  const long fresh = gaitkin::test::count_allocations(
+      [&] { rows = pig_run_trial(model, movement, full).table.row_count(); });
+  CHECK(rows == movement.frame_count());
+  const long again =
+      gaitkin::test::count_allocations([&] { pig_run_trial(model, movement, full, reused); });
+  std::printf("pig_run_trial, full body: %ld allocations fresh, %ld into a reused result\n", fresh,
+              again);
+  const long columns = static_cast<long>(reused.table.columns.size());
+  CHECK(again + columns < fresh);
+  CHECK(again < columns);
+  // a refused trial leaves the result as it was
+  Trial no_pelvis = movement;
+  no_pelvis.labels[no_pelvis.index_of("LASI")] = "XXXX";
+  const std::vector<double> before = reused.table.columns.back();
+  CHECK_THROWS(pig_run_trial(model, no_pelvis, full, reused));
+  CHECK(reused.table.columns.back() == before);
+}
+
 TEST_CASE("the helical vector: the angle from 0 to 360 deg by Shepperd's sign rule",
           "[upper_body]") {
   // Rotations about a known axis by known angles: the vector is axis x angle while the

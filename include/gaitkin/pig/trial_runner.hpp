@@ -322,6 +322,9 @@ struct PigTrialResult {
   /// the means over the trial's frames.
   Eigen::Vector3d c7_thorax = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d l5_thorax = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// PigBody::Full: every frame's centre-of-mass parts (pig_com_parts()), from which the
+  /// CentreOfMass columns follow once the trial's C7 and L5 points are known.
+  std::vector<PigComParts> com_parts;
 };
 
 /// The segments a trial's table holds: the lower body's, or all of them for PigBody::Full.
@@ -384,33 +387,57 @@ inline void pig_store_upper_row(std::vector<std::vector<double>>& col, std::size
     for (int x = 0; x < 3; ++x) col[c++][f] = up.centres[j][x];
 }
 
-/// Runs the model over every frame of `trial`: markers looked up once (pig_find_markers()),
-/// the progression frame computed once (pig_progression()), then pig_compute_frame() per frame
-/// into preallocated columns.
-inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
-                                    const PigTrialOptions& options = {}) {
+namespace detail {
+/// pig_column_names(body, segments), built once for each of the four combinations.
+inline const std::vector<std::string>& pig_column_names_cached(PigBody body, bool segments) {
+  static const std::vector<std::string> names[2][2] = {
+      {pig_column_names(PigBody::Lower, false), pig_column_names(PigBody::Lower, true)},
+      {pig_column_names(PigBody::Full, false), pig_column_names(PigBody::Full, true)}};
+  return names[body == PigBody::Full ? 1 : 0][segments ? 1 : 0];
+}
+}  // namespace detail
+
+/// pig_run_trial() into `result`, reusing its storage: the table's columns and the per-frame
+/// vectors keep their capacity, so a loop over trials of similar length allocates them once
+/// (with glibc, a fresh result of the full body costs a third of the run in allocation and page
+/// faults: docs/performance.md, "Full body"). Everything in `result` is replaced; the values
+/// equal those of a fresh result. When the trial is refused (validation, missing markers, the
+/// vertical or the progression), `result` is left as it was; when memory runs out, valid but
+/// partly overwritten.
+inline void pig_run_trial(const PigModel& model, const Trial& trial, const PigTrialOptions& options,
+                          PigTrialResult& result) {
   trial.validate();
   const PigMarkerIndex ix = pig_find_markers(trial, options.subject_prefix, options.foot);
-  PigTrialResult result;
-  result.progression = pig_trial_progression(trial, ix, options);
+  PigProgression progression = pig_trial_progression(trial, ix, options);
   const bool full = options.body == PigBody::Full;
   const bool bones_needed = full || options.segments;
   PigUpperMarkerIndex uix;
+  PigProgression upper_progression;
+  PigTrialLengths lengths;
   const double diameter = 2.0 * model.marker_radius();
   if (bones_needed)
     for (int i = 0; i < 2; ++i)
-      result.lengths.foot_length_mm[static_cast<std::size_t>(i)] =
+      lengths.foot_length_mm[static_cast<std::size_t>(i)] =
           pig_foot_length(trial, ix, i == 0 ? Side::Left : Side::Right, diameter);
   if (full) {
     uix = pig_find_upper_markers(trial, options.subject_prefix);
-    result.upper_progression = pig_upper_progression(trial, uix, result.progression.vertical.up);
-    result.lengths.head_size_mm = pig_head_size(trial, uix, diameter);
+    upper_progression = pig_upper_progression(trial, uix, progression.vertical.up);
+    lengths.head_size_mm = pig_head_size(trial, uix, diameter);
   }
+  // The trial is accepted: from here `result` is overwritten (only std::bad_alloc can follow).
+  result.progression = progression;
+  result.upper_progression = upper_progression;
+  result.lengths = lengths;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  result.c7_thorax.setConstant(nan);
+  result.l5_thorax.setConstant(nan);
   const std::size_t n = trial.frame_count();
-  const std::vector<std::string> names = pig_column_names(options.body, options.segments);
-  result.table.names = names;
-  result.table.columns.assign(names.size(), std::vector<double>(n));
+  const std::vector<std::string>& names =
+      detail::pig_column_names_cached(options.body, options.segments);
+  if (result.table.names != names) result.table.names = names;
   std::vector<std::vector<double>>& col = result.table.columns;
+  col.resize(names.size());
+  for (std::vector<double>& c : col) c.resize(n);  // every value is written below
   const std::size_t upper_col = pig_column_names().size();
   const std::size_t com_col = upper_col + 3 * (kPigUpperAngleCount + kPigUpperCentreCount);
   const std::size_t segment_col = pig_column_names(options.body).size();
@@ -420,7 +447,11 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
   PigData data;
   PigUpperData up;
   PigBones bones;
-  std::vector<PigComParts> com;
+  std::vector<PigComParts>& com = result.com_parts;
+  com.clear();
+  result.frames.clear();
+  result.upper_frames.clear();
+  result.bones.clear();
   if (full) com.reserve(n);
   if (options.keep_frames) result.frames.reserve(n);
   if (options.keep_frames && full) result.upper_frames.reserve(n);
@@ -465,7 +496,6 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
       if (p.c7_thorax.allFinite()) c7 += p.c7_thorax, ++nc7;
       if (p.l5_thorax.allFinite()) l5 += p.l5_thorax, ++nl5;
     }
-    const double nan = std::numeric_limits<double>::quiet_NaN();
     result.c7_thorax = options.c7_thorax ? *options.c7_thorax
                        : nc7             ? Eigen::Vector3d(c7 / static_cast<double>(nc7))
                                          : Eigen::Vector3d::Constant(nan);
@@ -481,6 +511,15 @@ inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
       }
     }
   }
+}
+
+/// Runs the model over every frame of `trial`: markers looked up once (pig_find_markers()),
+/// the progression frame computed once (pig_progression()), then pig_compute_frame() per frame
+/// into preallocated columns. The overload taking a PigTrialResult& reuses its storage.
+inline PigTrialResult pig_run_trial(const PigModel& model, const Trial& trial,
+                                    const PigTrialOptions& options = {}) {
+  PigTrialResult result;
+  pig_run_trial(model, trial, options, result);
   return result;
 }
 
