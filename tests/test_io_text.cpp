@@ -17,8 +17,12 @@
 #include <string>
 
 #include "gaitkin/io/c3d.hpp"
+#include "gaitkin/io/camera_json.hpp"
 #include "gaitkin/io/csv.hpp"
+#include "gaitkin/io/model_json.hpp"
 #include "gaitkin/io/mot.hpp"
+#include "gaitkin/io/norms.hpp"
+#include "gaitkin/io/subject_json.hpp"
 #include "gaitkin/io/trc.hpp"
 #include "gaitkin/io/vicon_csv.hpp"
 #include "gaitkin/table.hpp"
@@ -871,6 +875,33 @@ TEST_CASE("text readers: corrupted files parse or throw a gaitkin::Error", "[io]
 }
 
 // ---- cross-check with the C3D of the same trial ---------------------------------------------
+
+TEST_CASE("JSON readers: a number beyond double's range is a FormatError at its line",
+          "[io][json][errors]") {
+  // nlohmann reports these as out_of_range (406), not parse_error: found by tests/fuzz/fuzz_text
+  const std::string huge = "{\n  \"a\": 1,\n  \"b\": 2e424\n}\n";
+  const std::string small = "{\n  \"a\": 1,\n  \"b\": -1e-999\n}\n";  // underflows to 0: fine
+  const auto at_line_3 = [&](auto&& parse) {
+    try {
+      parse(huge);
+      FAIL("no error");
+    } catch (const gaitkin::FormatError& e) {
+      CHECK(e.offset() == 3);
+      CHECK(std::string(e.what()).find("2e424") != std::string::npos);
+    }
+  };
+  at_line_3([](const std::string& t) { gaitkin::io::detail::parse_subject_json(t, "s.json"); });
+  at_line_3([](const std::string& t) { gaitkin::io::detail::parse_camera_json(t, "c.json"); });
+  at_line_3([](const std::string& t) { gaitkin::io::detail::parse_model_json(t, "m.json"); });
+  at_line_3([](const std::string& t) { gaitkin::io::parse_norms_json(t, "n.json"); });
+  CHECK(gaitkin::io::detail::parse_subject_json(small, "s.json").get("b") == 0.0);
+  // a key of the wrong type (nlohmann's type_error 302 before the fix)
+  CHECK_THROWS_AS(gaitkin::io::parse_norms_json(R"({"format": 3, "version": 1})", "n.json"),
+                  gaitkin::FormatError);
+  CHECK_THROWS_AS(
+      gaitkin::io::parse_norms_json(R"({"format": "gaitkin-norms", "version": "1"})", "n.json"),
+      gaitkin::FormatError);
+}
 
 TEST_CASE("Vicon CSV agrees with the C3D of the same trial", "[io][csv][vicon][c3d]") {
   // Two exports of one Nexus session, read by independent code: every CSV point the C3D also

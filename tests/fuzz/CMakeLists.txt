@@ -16,3 +16,4 @@ function(gaitkin_add_fuzzer name src)
 endfunction()
 
 gaitkin_add_fuzzer(fuzz_c3d fuzz_c3d.cpp)
+gaitkin_add_fuzzer(fuzz_text fuzz_text.cpp)

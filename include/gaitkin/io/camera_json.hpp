@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 
+#include "gaitkin/io/detail/json.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/io/subject_json.hpp"
 #include "gaitkin/kinect/camera.hpp"
@@ -27,13 +28,7 @@ namespace detail {
 
 /// Parses intrinsics JSON text; `source` names it in errors.
 inline CameraIntrinsics parse_camera_json(std::string_view text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_at_line(source, line_of_offset(text, e.byte == 0 ? 0 : e.byte - 1),
-                  std::string("malformed JSON: ") + e.what());
-  }
+  const nlohmann::json j = parse_json(text, source);
   if (!j.is_object()) throw_at_line(source, 1, "expected a JSON object of camera intrinsics");
   const auto number = [&](const char* key) {
     const auto it = j.find(key);

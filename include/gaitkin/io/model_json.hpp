@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "gaitkin/gom/model.hpp"
+#include "gaitkin/io/detail/json.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/io/subject_json.hpp"
 
@@ -63,13 +64,7 @@ inline std::size_t line_of_value(std::string_view text, const std::string& value
 /// Parses model JSON text; `source` names it in errors.
 inline gom::Model parse_model_json(std::string_view text, const std::string& source) {
   using json = nlohmann::ordered_json;
-  json j;
-  try {
-    j = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    throw_at_line(source, line_of_offset(text, e.byte == 0 ? 0 : e.byte - 1),
-                  std::string("malformed JSON: ") + e.what());
-  }
+  json j = parse_json<json>(text, source);
   if (!j.is_object()) throw_at_line(source, 1, "expected a JSON object with units and segments");
   if (!j.contains("units") || !j["units"].is_string())
     throw_at_line(source, 1, "expected \"units\": \"m\" or \"mm\" (the unit of every length)");

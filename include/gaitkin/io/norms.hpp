@@ -24,6 +24,7 @@
 
 #include "gaitkin/detail/ascii.hpp"
 #include "gaitkin/io/detail/file.hpp"
+#include "gaitkin/io/detail/json.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/stats/norms.hpp"
 
@@ -78,21 +79,15 @@ inline void write_norms_json(const std::string& path, const Norms& n) {
 
 /// Parses gaitkin's norms JSON; `source` names it in errors (FormatError).
 inline Norms parse_norms_json(std::string_view text, const std::string& source) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw FormatError(source, detail::line_of_offset(text, e.byte == 0 ? 0 : e.byte - 1),
-                      std::string("malformed JSON: ") + e.what(), "line");
-  }
+  const nlohmann::json j = detail::parse_json(text, source);
   const auto fail = [&](const std::string& why) { throw FormatError(source, 1, why, "line"); };
-  if (!j.is_object() || j.value("format", "") != "gaitkin-norms")
+  if (!j.is_object() || !j.contains("format") || j["format"] != "gaitkin-norms")
     fail("expected gaitkin norms (\"format\": \"gaitkin-norms\")");
-  if (j.value("version", 0) != 1)
+  if (!j.contains("version") || j["version"] != 1)
     fail("norms version " + j.value("version", nlohmann::json()).dump() +
          ": this gaitkin reads version 1");
   Norms n;
-  try {
+  try {  // a key of the wrong type is a FormatError too (nlohmann's type_error)
     n.points = j.at("points").get<std::size_t>();
     n.source = j.value("source", "");
     n.subjects = j.value("subjects", std::size_t{0});

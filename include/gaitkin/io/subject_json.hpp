@@ -18,6 +18,7 @@
 #include <string>
 #include <string_view>
 
+#include "gaitkin/io/detail/json.hpp"
 #include "gaitkin/io/detail/text.hpp"
 #include "gaitkin/subject.hpp"
 
@@ -48,13 +49,7 @@ inline SubjectMeasurements parse_subject_json(std::string_view text, const std::
         }
         return true;
       };
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.begin(), text.end(), note_keys);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_at_line(source, line_of_offset(text, e.byte == 0 ? 0 : e.byte - 1),
-                  std::string("malformed JSON: ") + e.what());
-  }
+  const nlohmann::json j = parse_json(text, source, note_keys);
   if (!j.is_object())
     throw_at_line(source, 1, "expected a JSON object of measurement name -> number");
   if (!duplicate.empty())
