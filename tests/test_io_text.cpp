@@ -571,6 +571,32 @@ TEST_CASE("gaitkin CSV: write then read is exact, gaps kept", "[io][csv]") {
   check_same_positions(t, back);
 }
 
+TEST_CASE("gaitkin CSV: a table row of only NaN survives a write and a read", "[io][csv]") {
+  // written as ",", such a row read back as a blank line: dropped at the end, an error inside
+  // (found by tests/fuzz/fuzz_text)
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  gaitkin::Table t;
+  t.names = {"a", "b", "c"};
+  t.columns = {{nan, 1, nan}, {nan, 2, nan}, {nan, 3, nan}};
+  std::ostringstream out;
+  gaitkin::io::write_csv(out, t);
+  CHECK(out.str() == "a,b,c\nnan,,\n1,2,3\nnan,,\n");
+  const gaitkin::Table back = gaitkin::io::detail::parse_csv_table(out.str(), "t.csv");
+  REQUIRE(back.row_count() == 3);
+  CHECK(std::isnan(back.columns[0][0]));
+  CHECK(std::isnan(back.columns[2][2]));
+  CHECK(back.columns[1][1] == 2.0);
+  // one column: a NaN row is a blank line, which that reader reads as NaN
+  gaitkin::Table one;
+  one.names = {"a"};
+  one.columns = {{1, nan, 2}};
+  std::ostringstream out1;
+  gaitkin::io::write_csv(out1, one);
+  const gaitkin::Table back1 = gaitkin::io::detail::parse_csv_table(out1.str(), "one.csv");
+  REQUIRE(back1.row_count() == 3);
+  CHECK(std::isnan(back1.columns[0][1]));
+}
+
 TEST_CASE("gaitkin CSV: Movement_trial.csv survives a rewrite in gaitkin's layout",
           "[io][csv][vicon]") {
   const Trial vicon = gaitkin::io::read_csv(data_path("vicon-pig/Movement_trial.csv"));
@@ -901,6 +927,37 @@ TEST_CASE("JSON readers: a number beyond double's range is a FormatError at its 
   CHECK_THROWS_AS(
       gaitkin::io::parse_norms_json(R"({"format": "gaitkin-norms", "version": "1"})", "n.json"),
       gaitkin::FormatError);
+  // counts that would wrap to a huge size_t, too many points, a negative SD
+  const auto norms = [](const std::string& points, const std::string& sd, const std::string& n) {
+    return R"({"format": "gaitkin-norms", "version": 1, "points": )" + points +
+           R"(, "variables": {"LKneeAngles_X": {"mean": [1, 2], "sd": [1, )" + sd +
+           R"(], "n": [3, )" + n + "]}}}";
+  };
+  CHECK(gaitkin::io::parse_norms_json(norms("2", "0.5", "3"), "n.json").points == 2);
+  for (const std::string& bad :
+       {norms("-1", "0.5", "3"), norms("1000000", "0.5", "3"), norms("2.5", "0.5", "3"),
+        norms("2", "-0.5", "3"), norms("2", "0.5", "-3")}) {
+    INFO(bad);
+    CHECK_THROWS_AS(gaitkin::io::parse_norms_json(bad, "n.json"), gaitkin::FormatError);
+  }
+  // a value nested 100,000 deep in an error message: no recursion (dump() would overflow)
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  CHECK_THROWS_AS(gaitkin::io::parse_norms_json(
+                      R"({"format": "gaitkin-norms", "version": )" + deep + "}", "n.json"),
+                  gaitkin::FormatError);
+  CHECK_THROWS_AS(gaitkin::io::detail::parse_model_json(
+                      R"({"units": "mm", "segments": [{"name": "p", "parent": null, "joint": )"
+                      R"("ball", "axes": [)" +
+                          deep + R"(]}]})",
+                      "m.json"),
+                  gaitkin::FormatError);
+  // the line of an overflowing number that also stands inside a string
+  try {
+    gaitkin::io::detail::parse_subject_json("{\"2e424\": 1,\n\"b\":\n2e424}", "s.json");
+    FAIL("no error");
+  } catch (const gaitkin::FormatError& e) {
+    CHECK(e.offset() == 3);
+  }
 }
 
 TEST_CASE("Vicon CSV agrees with the C3D of the same trial", "[io][csv][vicon][c3d]") {

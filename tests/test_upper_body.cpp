@@ -611,7 +611,16 @@ TEST_CASE("pig_run_trial into a reused result equals a fresh run and keeps its s
   const Trial statik = io::read_c3d(kDir + "Static_trial.c3d");
   REQUIRE(movement.frame_count() != statik.frame_count());
   const PigModel model(test_vsk());
-  const auto same = [](const PigTrialResult& a, const PigTrialResult& b) {
+  // equal, NaN where NaN (bit for bit otherwise), for any Eigen matrix or a vector of them
+  const auto eq = [](const auto& x, const auto& y) {
+    return ((x.array() == y.array()) || (x.array().isNaN() && y.array().isNaN())).all();
+  };
+  const auto eq_all = [&](const auto& x, const auto& y) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      if (!eq(x[i], y[i])) return false;
+    return x.size() == y.size();
+  };
+  const auto same = [&](const PigTrialResult& a, const PigTrialResult& b) {
     REQUIRE(a.table.names == b.table.names);
     REQUIRE(a.table.columns.size() == b.table.columns.size());
     for (std::size_t c = 0; c < a.table.columns.size(); ++c) {
@@ -622,15 +631,32 @@ TEST_CASE("pig_run_trial into a reused result equals a fresh run and keeps its s
       for (std::size_t f = 0; f < x.size(); ++f)  // bit for bit, NaN where NaN
         REQUIRE((x[f] == y[f] || (std::isnan(x[f]) && std::isnan(y[f]))));
     }
-    CHECK(a.progression.R_lab_progression == b.progression.R_lab_progression);
-    CHECK(a.upper_progression.R_lab_progression.cwiseEqual(b.upper_progression.R_lab_progression)
-                  .count() +
-              a.upper_progression.R_lab_progression.array().isNaN().count() ==
-          9);
-    CHECK(a.frames.size() == b.frames.size());
-    CHECK(a.upper_frames.size() == b.upper_frames.size());
-    CHECK(a.bones.size() == b.bones.size());
-    CHECK(a.com_parts.size() == b.com_parts.size());
+    CHECK(eq(a.progression.R_lab_progression, b.progression.R_lab_progression));
+    CHECK(eq(a.progression.direction, b.progression.direction));
+    CHECK(eq(a.upper_progression.R_lab_progression, b.upper_progression.R_lab_progression));
+    CHECK(eq(a.upper_progression.direction, b.upper_progression.direction));
+    REQUIRE(a.frames.size() == b.frames.size());
+    for (std::size_t f = 0; f < a.frames.size(); ++f) {
+      CHECK(eq_all(a.frames[f].angles_deg, b.frames[f].angles_deg));
+      CHECK(eq_all(a.frames[f].centres, b.frames[f].centres));
+    }
+    REQUIRE(a.upper_frames.size() == b.upper_frames.size());
+    for (std::size_t f = 0; f < a.upper_frames.size(); ++f) {
+      CHECK(eq_all(a.upper_frames[f].angles_deg, b.upper_frames[f].angles_deg));
+      CHECK(eq_all(a.upper_frames[f].centres, b.upper_frames[f].centres));
+    }
+    REQUIRE(a.bones.size() == b.bones.size());
+    for (std::size_t f = 0; f < a.bones.size(); ++f)
+      for (std::size_t g = 0; g < a.bones[f].size(); ++g) {
+        CHECK(eq(a.bones[f][g].origin, b.bones[f][g].origin));
+        CHECK(eq(a.bones[f][g].axes, b.bones[f][g].axes));
+      }
+    REQUIRE(a.com_parts.size() == b.com_parts.size());
+    for (std::size_t f = 0; f < a.com_parts.size(); ++f) {
+      CHECK(eq(a.com_parts[f].without_thorax, b.com_parts[f].without_thorax));
+      CHECK(eq(a.com_parts[f].c7_thorax, b.com_parts[f].c7_thorax));
+      CHECK(eq(a.com_parts[f].l5_thorax, b.com_parts[f].l5_thorax));
+    }
     for (int i = 0; i < 2; ++i) {
       const double p = a.lengths.foot_length_mm[static_cast<std::size_t>(i)];
       const double q = b.lengths.foot_length_mm[static_cast<std::size_t>(i)];
@@ -638,8 +664,8 @@ TEST_CASE("pig_run_trial into a reused result equals a fresh run and keeps its s
     }
     CHECK((a.lengths.head_size_mm == b.lengths.head_size_mm ||
            (std::isnan(a.lengths.head_size_mm) && std::isnan(b.lengths.head_size_mm))));
-    CHECK((a.c7_thorax == b.c7_thorax || (a.c7_thorax.hasNaN() && b.c7_thorax.hasNaN())));
-    CHECK((a.l5_thorax == b.l5_thorax || (a.l5_thorax.hasNaN() && b.l5_thorax.hasNaN())));
+    CHECK(eq(a.c7_thorax, b.c7_thorax));
+    CHECK(eq(a.l5_thorax, b.l5_thorax));
   };
   PigTrialOptions full;
   full.body = PigBody::Full;
@@ -648,16 +674,23 @@ TEST_CASE("pig_run_trial into a reused result equals a fresh run and keeps its s
   full_segments.keep_frames = true;
   PigTrialOptions static_full = full_segments;
   static_full.foot = PigFoot::Static;
+  PigTrialOptions full_kept = full;  // keep_frames without segments
+  full_kept.keep_frames = true;
+  PigTrialOptions full_c7 = full;  // Nexus's thorax point given
+  full_c7.c7_thorax = Eigen::Vector3d(-133.52, -6.26, -106.76);
+  PigTrialOptions lower_segments;  // the lower body's segments, not kept
+  lower_segments.segments = true;
   PigTrialResult reused;
   // a longer trial of another shape first, then each configuration over the same result
   pig_run_trial(model, statik, static_full, reused);
   same(reused, pig_run_trial(model, statik, static_full));
-  for (const PigTrialOptions& o : {full, PigTrialOptions{}, full_segments, full}) {
+  for (const PigTrialOptions& o :
+       {full, PigTrialOptions{}, full_segments, full_c7, lower_segments, full_kept, full}) {
     pig_run_trial(model, movement, o, reused);
     same(reused, pig_run_trial(model, movement, o));
   }
   // once shaped, a run allocates none of the 128 columns, their names or the frames' parts
-  // (what remains are the marker lookups' names, a few dozen, whatever the trial's length)
+  // (what remains are a few small per-trial blocks, whatever the trial's length)
   std::size_t rows = 0;
   const long fresh = gaitkin::test::count_allocations(
       [&] { rows = pig_run_trial(model, movement, full).table.row_count(); });
@@ -672,9 +705,9 @@ TEST_CASE("pig_run_trial into a reused result equals a fresh run and keeps its s
   // a refused trial leaves the result as it was
   Trial no_pelvis = movement;
   no_pelvis.labels[no_pelvis.index_of("LASI")] = "XXXX";
-  const std::vector<double> before = reused.table.columns.back();
+  const PigTrialResult before = reused;
   CHECK_THROWS(pig_run_trial(model, no_pelvis, full, reused));
-  CHECK(reused.table.columns.back() == before);
+  same(reused, before);
 }
 
 TEST_CASE("the helical vector: the angle from 0 to 360 deg by Shepperd's sign rule",

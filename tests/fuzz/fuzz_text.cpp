@@ -25,32 +25,56 @@
 
 namespace {
 
-void same_size_or_trap(const gaitkin::Trial& a, const gaitkin::Trial& b) {
-  if (a.point_count() != b.point_count() || a.frame_count() != b.frame_count())
-    __builtin_trap();  // the writer lost data the reader accepted
+/// Writes what a parser returned and parses it again: the writer may refuse it (InvalidArgument,
+/// e.g. a column name with a line break, which the CSV writer cannot quote), but what it writes
+/// must parse, with the same size. Anything else traps.
+template <typename T, typename Write, typename Parse, typename Same>
+void round_trip(const T& value, Write&& write, Parse&& parse, Same&& same) {
+  std::ostringstream out;
+  try {
+    write(out, value);
+  } catch (const gaitkin::InvalidArgument&) {
+    return;
+  }
+  try {
+    if (!same(value, parse(out.str()))) __builtin_trap();  // the writer lost data
+  } catch (const gaitkin::Error&) {
+    __builtin_trap();  // the reader refuses what the writer wrote
+  }
+}
+
+bool same_size(const gaitkin::Trial& a, const gaitkin::Trial& b) {
+  return a.point_count() == b.point_count() && a.frame_count() == b.frame_count();
 }
 
 void trc(std::string_view text) {
-  const gaitkin::Trial t = gaitkin::io::detail::parse_trc(text, "fuzz.trc");
-  std::ostringstream out;
-  gaitkin::io::write_trc(out, t);
-  same_size_or_trap(t, gaitkin::io::detail::parse_trc(out.str(), "fuzz-rewritten.trc"));
+  round_trip(
+      gaitkin::io::detail::parse_trc(text, "fuzz.trc"),
+      [](std::ostream& o, const gaitkin::Trial& t) { gaitkin::io::write_trc(o, t); },
+      [](const std::string& s) { return gaitkin::io::detail::parse_trc(s, "fuzz-rewritten.trc"); },
+      same_size);
 }
 
 void csv_trial(std::string_view text) {
-  const gaitkin::Trial t = gaitkin::io::read_csv_text(text, "fuzz.csv", 100.0);
-  std::ostringstream out;
-  gaitkin::io::write_csv(out, t);
-  same_size_or_trap(t, gaitkin::io::read_csv_text(out.str(), "fuzz-rewritten.csv", 100.0));
+  round_trip(
+      gaitkin::io::read_csv_text(text, "fuzz.csv", 100.0),
+      [](std::ostream& o, const gaitkin::Trial& t) { gaitkin::io::write_csv(o, t); },
+      [](const std::string& s) {
+        return gaitkin::io::read_csv_text(s, "fuzz-rewritten.csv", 100.0);
+      },
+      same_size);
 }
 
 void csv_table(std::string_view text) {
-  const gaitkin::Table t = gaitkin::io::detail::parse_csv_table(text, "fuzz.csv");
-  std::ostringstream out;
-  gaitkin::io::write_csv(out, t);
-  const gaitkin::Table back = gaitkin::io::detail::parse_csv_table(out.str(), "fuzz-rewritten.csv");
-  if (back.column_count() != t.column_count() || back.row_count() != t.row_count())
-    __builtin_trap();
+  round_trip(
+      gaitkin::io::detail::parse_csv_table(text, "fuzz.csv"),
+      [](std::ostream& o, const gaitkin::Table& t) { gaitkin::io::write_csv(o, t); },
+      [](const std::string& s) {
+        return gaitkin::io::detail::parse_csv_table(s, "fuzz-rewritten.csv");
+      },
+      [](const gaitkin::Table& a, const gaitkin::Table& b) {
+        return a.column_count() == b.column_count() && a.row_count() == b.row_count();
+      });
 }
 
 }  // namespace

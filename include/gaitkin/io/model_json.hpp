@@ -116,7 +116,7 @@ inline gom::Model parse_model_json(std::string_view text, const std::string& sou
       for (const json& a : js["axes"]) {
         const std::string name = a.is_string() ? a.get<std::string>() : std::string();
         if (name != "X" && name != "Y" && name != "Z")
-          fail("axes: expected \"X\", \"Y\" or \"Z\", got " + a.dump());
+          fail("axes: expected \"X\", \"Y\" or \"Z\", got " + json_brief(a));
         s.axes.push_back({static_cast<Axis>(name[0] - 'X'), 1.0});
       }
     }
@@ -128,14 +128,14 @@ inline gom::Model parse_model_json(std::string_view text, const std::string& sou
       for (std::size_t k = 0; k < s.axes.size(); ++k) {
         const json& v = js["signs"][k];
         if (!v.is_number() || (v.get<double>() != 1.0 && v.get<double>() != -1.0))
-          fail("signs: expected +1 or -1, got " + v.dump());
+          fail("signs: expected +1 or -1, got " + json_brief(v));
         s.axes[k].sign = v.get<double>();
       }
     }
     if (js.contains("coordinates")) {
       if (!js["coordinates"].is_array()) fail("coordinates: expected an array of names");
       for (const json& c : js["coordinates"]) {
-        if (!c.is_string()) fail("coordinates: expected names, got " + c.dump());
+        if (!c.is_string()) fail("coordinates: expected names, got " + json_brief(c));
         s.coordinates.push_back(c.get<std::string>());
       }
     }

@@ -40,6 +40,23 @@ inline double number_of(const nlohmann::json& j, const std::string& source, cons
     throw FormatError(source, 1, std::string(what) + ": expected a number", "line");
   return j.get<double>();
 }
+
+/// `sd`, or FormatError at `line` when it is negative (NaN stands for a missing SD).
+inline double checked_sd(double sd, const std::string& source, std::size_t line) {
+  if (sd < 0.0)
+    throw FormatError(source, line, "an SD of " + std::to_string(sd) + ": expected >= 0", "line");
+  return sd;
+}
+
+/// A count (a whole number >= 0) of norms JSON, or FormatError naming `what`.
+inline std::size_t count_of(const nlohmann::json& j, const std::string& source, const char* what) {
+  if (!j.is_number_unsigned())
+    throw FormatError(source, 1, std::string(what) + ": expected a whole number >= 0", "line");
+  return j.get<std::size_t>();
+}
+
+/// The most points a norms curve may have (0-100 % of the cycle in steps of 0.01 %).
+constexpr std::size_t kMaxNormPoints = 10001;
 }  // namespace detail
 
 /// Writes norms as gaitkin's JSON.
@@ -84,21 +101,30 @@ inline Norms parse_norms_json(std::string_view text, const std::string& source) 
   if (!j.is_object() || !j.contains("format") || j["format"] != "gaitkin-norms")
     fail("expected gaitkin norms (\"format\": \"gaitkin-norms\")");
   if (!j.contains("version") || j["version"] != 1)
-    fail("norms version " + j.value("version", nlohmann::json()).dump() +
+    fail("norms version " +
+         (j.contains("version") ? detail::json_brief(j["version"]) : std::string("(none)")) +
          ": this gaitkin reads version 1");
   Norms n;
   try {  // a key of the wrong type is a FormatError too (nlohmann's type_error)
-    n.points = j.at("points").get<std::size_t>();
+    n.points = detail::count_of(j.at("points"), source, "points");
+    if (n.points < 2 || n.points > detail::kMaxNormPoints)
+      fail("points: expected 2 to " + std::to_string(detail::kMaxNormPoints) + ", got " +
+           std::to_string(n.points));
     n.source = j.value("source", "");
-    n.subjects = j.value("subjects", std::size_t{0});
-    n.trials = j.value("trials", std::size_t{0});
-    n.cycles = j.value("cycles", std::size_t{0});
+    const auto count = [&](const nlohmann::json& o, const char* key) {
+      return o.contains(key) ? detail::count_of(o.at(key), source, key) : std::size_t{0};
+    };
+    n.subjects = count(j, "subjects");
+    n.trials = count(j, "trials");
+    n.cycles = count(j, "cycles");
     for (const auto& [name, v] : j.at("variables").items()) {
       NormCurve c;
       c.unit = v.value("unit", "");
       for (const auto& x : v.at("mean")) c.mean.push_back(detail::number_of(x, source, "mean"));
-      for (const auto& x : v.at("sd")) c.sd.push_back(detail::number_of(x, source, "sd"));
-      if (v.contains("n")) c.n = v.at("n").get<std::vector<std::size_t>>();
+      for (const auto& x : v.at("sd"))
+        c.sd.push_back(detail::checked_sd(detail::number_of(x, source, "sd"), source, 1));
+      if (v.contains("n"))
+        for (const auto& x : v.at("n")) c.n.push_back(detail::count_of(x, source, "n"));
       if (c.mean.size() != n.points || c.sd.size() != n.points ||
           (!c.n.empty() && c.n.size() != n.points))
         fail("variable " + name + ": expected " + std::to_string(n.points) +
@@ -109,11 +135,11 @@ inline Norms parse_norms_json(std::string_view text, const std::string& source) 
       for (const auto& [name, v] : j.at("spatiotemporal").items())
         n.spatiotemporal[name] =
             NormValue{detail::number_of(v.at("mean"), source, "mean"),
-                      detail::number_of(v.at("sd"), source, "sd"), v.value("n", std::size_t{0})};
+                      detail::checked_sd(detail::number_of(v.at("sd"), source, "sd"), source, 1),
+                      count(v, "n")};
   } catch (const nlohmann::json::exception& e) {
     fail(std::string("unexpected content: ") + e.what());
   }
-  if (n.points < 2) fail("points: expected at least 2");
   return n;
 }
 
@@ -230,7 +256,7 @@ inline NormsImport parse_gcd(std::string_view text, const std::string& source) {
       continue;
     }
     mean.push_back(cells[0]);
-    sd.push_back(cells[1]);
+    sd.push_back(detail::checked_sd(cells[1], source, line.number));
   }
   finish();
   if (out.norms.variables.empty())
@@ -267,7 +293,8 @@ inline NormsImport parse_norms_csv(std::string_view text, const std::string& sou
     seen.push_back(pct);
     c.unit = pig_output_unit(cells[0]);
     c.mean.push_back(detail::parse_cell(cells[2], source, line.number, "mean"));
-    c.sd.push_back(detail::parse_cell(cells[3], source, line.number, "sd"));
+    c.sd.push_back(detail::checked_sd(detail::parse_cell(cells[3], source, line.number, "sd"),
+                                      source, line.number));
   }
   for (const auto& [name, c] : out.norms.variables) {
     if (out.norms.points == 0) out.norms.points = c.mean.size();

@@ -402,8 +402,8 @@ inline const std::vector<std::string>& pig_column_names_cached(PigBody body, boo
 /// (with glibc, a fresh result of the full body costs a third of the run in allocation and page
 /// faults: docs/performance.md, "Full body"). Everything in `result` is replaced; the values
 /// equal those of a fresh result. When the trial is refused (validation, missing markers, the
-/// vertical or the progression), `result` is left as it was; when memory runs out, valid but
-/// partly overwritten.
+/// vertical or the progression), `result` is left as it was; when memory runs out
+/// (std::bad_alloc), its contents are unspecified (its columns may differ in length).
 inline void pig_run_trial(const PigModel& model, const Trial& trial, const PigTrialOptions& options,
                           PigTrialResult& result) {
   trial.validate();
@@ -438,9 +438,9 @@ inline void pig_run_trial(const PigModel& model, const Trial& trial, const PigTr
   std::vector<std::vector<double>>& col = result.table.columns;
   col.resize(names.size());
   for (std::vector<double>& c : col) c.resize(n);  // every value is written below
-  const std::size_t upper_col = pig_column_names().size();
+  const std::size_t upper_col = detail::pig_column_names_cached(PigBody::Lower, false).size();
   const std::size_t com_col = upper_col + 3 * (kPigUpperAngleCount + kPigUpperCentreCount);
-  const std::size_t segment_col = pig_column_names(options.body).size();
+  const std::size_t segment_col = detail::pig_column_names_cached(options.body, false).size();
   const int segments = pig_segment_count(options.body);
   PigMarkers mk;
   PigUpperMarkers umk;

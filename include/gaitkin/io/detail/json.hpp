@@ -31,12 +31,37 @@ Json parse_json(std::string_view text, const std::string& source,
     const std::size_t q = what.find('\'');
     const std::size_t r = q == std::string::npos ? q : what.find('\'', q + 1);
     std::size_t line = 1;
-    if (r != std::string::npos) {
-      const std::size_t at = text.find(what.substr(q + 1, r - q - 1));
-      if (at != std::string_view::npos) line = line_of_offset(text, at);
+    if (r != std::string::npos && r > q + 1) {
+      // the first place the number stands as a value: after ':', ',' or '[' (not in a string)
+      const std::string number = what.substr(q + 1, r - q - 1);
+      for (std::size_t at = text.find(number); at != std::string_view::npos;
+           at = text.find(number, at + 1)) {
+        std::size_t b = at;
+        while (b > 0 && (text[b - 1] == ' ' || text[b - 1] == '\t' || text[b - 1] == '\r' ||
+                         text[b - 1] == '\n'))
+          --b;
+        if (b == 0 || text[b - 1] == ':' || text[b - 1] == ',' || text[b - 1] == '[') {
+          line = line_of_offset(text, at);
+          break;
+        }
+      }
     }
     throw_at_line(source, line, "malformed JSON: " + what);
   }
+}
+
+/// A JSON value for an error message: a number, boolean or null as written, a string quoted
+/// (its first 40 characters), an array or object by its kind only. (dump() recurses: on a value
+/// nested a hundred thousand deep it would overflow the stack.)
+template <typename Json>
+std::string json_brief(const Json& v) {
+  if (v.is_array()) return "an array";
+  if (v.is_object()) return "an object";
+  if (v.is_string()) {
+    const std::string& s = v.template get_ref<const std::string&>();
+    return "\"" + s.substr(0, 40) + (s.size() > 40 ? "...\"" : "\"");
+  }
+  return v.dump();
 }
 
 }  // namespace gaitkin::io::detail
