@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -83,9 +84,25 @@ int run_cycles(const CyclesOptions& a) {
   const std::string& angles_path = a.angles;
   const std::string& trial_path = a.trial;
   const std::string& out = a.out;
-  for (const std::string& o : {out, a.plot, a.summary})
-    if (!o.empty() && (o == angles_path || o == trial_path))
+  // The same file by name, by path, or (existing) by identity: a hard link, a symlink.
+  const auto same_file = [](const std::string& x, const std::string& y) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    return x == y ||
+           fs::absolute(x, ec).lexically_normal() == fs::absolute(y, ec).lexically_normal() ||
+           fs::equivalent(x, y, ec);
+  };
+  const std::string outputs[] = {out, a.plot, a.summary};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (outputs[i].empty()) continue;
+    if (outputs[i] != "-" &&
+        (same_file(outputs[i], angles_path) || same_file(outputs[i], trial_path)))
       throw UsageError("an output is one of the inputs; gaitkin never overwrites its input");
+    for (std::size_t j = 0; j < i; ++j)
+      if (!outputs[j].empty() && same_file(outputs[i], outputs[j]))
+        throw UsageError("--out, --plot and --summary name the same file '" + outputs[i] +
+                         "': each output needs its own");
+  }
 
   const Table table = io::read_csv_table(angles_path);
   const Trial trial = read_input(trial_path);
@@ -105,6 +122,25 @@ int run_cycles(const CyclesOptions& a) {
     if (frame[r] != frame[0] + static_cast<double>(r))
       throw InvalidArgument(angles_path + ": frames must be consecutive (row " +
                             std::to_string(r + 2) + ")");
+  // The table must be the trial's: its frames among the trial's and, with a time column too,
+  // its clock at the trial's rate. Another trial's angles would be cut at this trial's events
+  // into curves that look plausible.
+  const auto whole = [](double f) { return std::to_string(static_cast<long long>(f)); };
+  const double trial_last = trial.first_frame + static_cast<double>(trial.frame_count()) - 1.0;
+  if (frame.front() < trial.first_frame || frame.back() > trial_last)
+    throw InvalidArgument(angles_path + ": its frames " + whole(frame.front()) + " to " +
+                          whole(frame.back()) + " are not all frames of " + trial_path + " (" +
+                          whole(trial.first_frame) + " to " + whole(trial_last) +
+                          "): the angles of another trial?");
+  if (table.find("frame") && table.find("time") && rows > 1) {
+    const std::vector<double>& time = table.column("time");
+    const double span = time.back() - time.front();
+    const double frames = frame.back() - frame.front();
+    if (std::isfinite(span) && std::abs(span * trial.rate - frames) > 0.5)
+      throw InvalidArgument(angles_path + ": its time column runs at " +
+                            short_decimal(frames / span, 2) + " Hz, " + trial_path + " at " +
+                            short_decimal(trial.rate, 2) + " Hz: the angles of another trial?");
+  }
   const int first = static_cast<int>(frame[0]);
   // The angle columns: those whose name holds "Angle" when there are any (a whole trial's
   // CSV also holds markers), else every column but frame and time.

@@ -96,5 +96,15 @@ check "--out is required" '[ $rc -eq 2 ]'
 "$gk" convert "$mv" mv.csv 2>/dev/null
 "$gk" cycles mv.csv --trial "$mv" --out mvc.csv 2>err.txt
 check "Movement_trial: detected events (left strikes 785.5, 911.8; right 724.9, 850.1, 985.8)" 'grep -q "1 left and 2 right cycles (detected events)" err.txt'
+# Another trial's angles must not be cut at this trial's events (plausible-looking curves).
+"$gk" cycles mv.csv --trial "$pig" --out wrong.csv 2>err.txt; rc=$?
+check "cycles refuses angles whose frames are not the trial's" '[ $rc -eq 1 ] && grep -q "are not all frames of" err.txt && [ ! -e wrong.csv ]'
+awk -F, 'BEGIN{OFS=","} NR==1{print; next} NR<=101{$1=$1-694; print}' mv.csv > rate.csv
+"$gk" cycles rate.csv --trial "$pig" --out wrong.csv 2>err.txt; rc=$?
+check "cycles refuses angles whose clock runs at another rate (50 Hz trial, 120 Hz angles)" '[ $rc -eq 1 ] && grep -q "runs at 120 Hz" err.txt && [ ! -e wrong.csv ]'
+"$gk" cycles o.csv --trial "$nz" --out same.csv --plot same.csv 2>err.txt; rc=$?
+check "two outputs on one file are refused, nothing written" '[ $rc -eq 2 ] && grep -q "name the same file" err.txt && [ ! -e same.csv ]'
+"$gk" cycles o.csv --trial "$nz" --out same.csv --summary ./same.csv 2>err.txt; rc=$?
+check "... also under another spelling of the path" '[ $rc -eq 2 ] && [ ! -e same.csv ]'
 
 exit $fail
