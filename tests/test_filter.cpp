@@ -121,6 +121,28 @@ TEST_CASE("impossible filters and too-short signals are errors", "[filter]") {
   CHECK_THROWS_AS(gaitkin::filtfilt(tf, with_nan), gaitkin::InvalidArgument);
 }
 
+TEST_CASE("a cut-off too small a fraction of the rate is refused, not filtered to garbage",
+          "[filter]") {
+  // At 1e-7 Hz / 120 Hz the sections' 1 + a1 + a2 cancel to rounding: the filter returned NaN
+  // (and at 1e-6 Hz values outside the data), low- and high-pass alike.
+  using gaitkin::FilterType;
+  for (const int order : {2, 4, 8, 20}) {
+    INFO("order " << order);
+    for (const FilterType type : {FilterType::LowPass, FilterType::HighPass})
+      for (const double fc : {1e-7, 1e-6, 1e-5, 1e-4})
+        CHECK_THROWS_WITH(gaitkin::butterworth_sos(order, fc, 120.0, type),
+                          Catch::Contains("within rounding of z = 1"));
+    // a small but designable cut-off: a constant passes unchanged through the low-pass, and
+    // the high-pass gives finite values
+    const auto low = gaitkin::butterworth_sos(order, 1e-3, 120.0);
+    for (double v : gaitkin::sosfiltfilt(low, std::vector<double>(2000, 3.0)))
+      REQUIRE(std::abs(v - 3.0) < 1e-5);
+    const auto high = gaitkin::butterworth_sos(order, 1e-3, 120.0, FilterType::HighPass);
+    for (double v : gaitkin::sosfiltfilt(high, std::vector<double>(2000, 3.0)))
+      REQUIRE(std::isfinite(v));
+  }
+}
+
 TEST_CASE("gaps are filtered run by run without smearing", "[filter][gaps]") {
   const auto sos = gaitkin::butterworth_sos(2, 6, 120);
   const std::size_t pad = gaitkin::default_padlen(sos);

@@ -35,6 +35,14 @@ void process_markers(Trial& trial, const MarkerSteps& steps, const char* who) {
   }
   if (!sos) return;
   const std::size_t frames = trial.frame_count();
+  // Less than one period of the cut-off in the trial: what comes out is set by the padding at
+  // the ends more than by the data (a low-pass flattens to a line through the end values).
+  const double seconds = static_cast<double>(frames) / trial.rate;
+  if (who && steps.cutoff_hz * seconds < 1.0)
+    std::fprintf(stderr,
+                 "%s: warning: the cut-off's period (%g s) is longer than the trial (%g s): the "
+                 "result is set by the padding at its ends more than by the data\n",
+                 who, 1.0 / steps.cutoff_hz, seconds);
   std::size_t points = 0, runs = 0, short_samples = 0;
   std::vector<double> x(frames);
   for (std::size_t p = 0; p < trial.point_count(); ++p) {

@@ -67,6 +67,10 @@ check "gaps at the ends are not filled, and the report says so" 'grep -q "filled
 "$gk" filter "$nz" bad.csv --cutoff 60 2>err.txt; rc=$?
 # (besides the reader's warning: the file's unlabelled points *5 and *10 are (0, 0, 0) throughout)
 check "a cut-off at Nyquist fails with one line, nothing written" '[ $rc -eq 1 ] && [ $(grep -vc "^warning: " err.txt) -eq 1 ] && grep -q Nyquist err.txt && [ ! -e bad.csv ]'
+"$gk" filter "$nz" bad.csv --cutoff 1e-7 2>err.txt; rc=$?
+check "a cut-off within rounding of z = 1 is refused, not filtered to NaN" '[ $rc -eq 1 ] && grep -q "within rounding of z = 1" err.txt && [ ! -e bad.csv ]'
+"$gk" filter "$nz" slow.csv --cutoff 0.1 2>err.txt; rc=$?
+check "a cut-off period longer than the trial is a warning" '[ $rc -eq 0 ] && grep -q "longer than the trial" err.txt && [ -s slow.csv ]'
 "$gk" filter "$nz" bad.csv 2>err.txt; rc=$?
 check "--cutoff is required" '[ $rc -eq 2 ]'
 "$gk" filter "$nz" bad.csv --cutoff 6 --order 2.5 2>err.txt; rc=$?

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -147,6 +148,22 @@ inline SecondOrderSections butterworth_sos(int order, double cutoff_hz, double r
   s.sections.front()[0] *= z.gain;
   s.sections.front()[1] *= z.gain;
   s.sections.front()[2] *= z.gain;
+  // At a cut-off a tiny fraction of the rate the poles sit within rounding of z = 1: a section's
+  // 1 + a1 + a2 (its DC denominator) cancels, and the filter returns NaN or values outside the
+  // data, low- or high-pass. Refused when that sum's rounding error may exceed 1e-6 of it
+  // (cut-offs below about 5e-6 of the rate: 0.6 mHz at 120 Hz).
+  for (const auto& c : s.sections) {
+    const double sum = c[3] + c[4] + c[5];
+    const double rounding =
+        std::numeric_limits<double>::epsilon() * (std::abs(c[3]) + std::abs(c[4]) + std::abs(c[5]));
+    if (!(rounding <= 1e-6 * std::abs(sum)))
+      detail::throw_expected(
+          "Butterworth cut-off",
+          detail::concat("at least about 5e-6 of the sampling rate (a pole within rounding of "
+                         "z = 1 cannot be filtered in double precision; order ",
+                         order, " at ", rate_hz, " Hz)"),
+          detail::concat(cutoff_hz, " Hz"));
+  }
   return s;
 }
 
