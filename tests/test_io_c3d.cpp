@@ -1008,6 +1008,42 @@ TEST_CASE("the writer stores NaN as residual -1 with zero coordinates", "[c3d][w
   CHECK(r.point(0, 0) == Eigen::Vector3d(1, 2, 3));
 }
 
+TEST_CASE("beyond float range: the writer refuses, and an infinite sample reads as a gap",
+          "[c3d][write]") {
+  // A CSV coordinate of 1e308 was written as float +inf, which read back as a valid sample that
+  // no CSV reader then accepted.
+  Trial t;
+  t.rate = 50;
+  t.add_point("A", PointKind::Marker, 2);
+  t.point(0, 0) = Eigen::Vector3d(1, 2, 3);
+  t.point(1, 0) = Eigen::Vector3d(4, 1e308, 6);
+  CHECK_THROWS_WITH(write_c3d_bytes(t),
+                    Catch::Contains("32-bit float range") && Catch::Contains("'A', frame index 1"));
+  t.point(1, 0).y() = -std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(write_c3d_bytes(t), gaitkin::InvalidArgument);
+  t.point(1, 0).y() = 3.0e38;  // within range: kept
+  const Trial back = read_bytes(write_c3d_bytes(t));
+  CHECK(std::abs(back.point(1, 0).y() - 3.0e38) < 1e32);
+  t.analog.rate = 50;
+  t.analog.labels = {"Fz"};
+  t.analog.descriptions = {""};
+  t.analog.units = {"N"};
+  t.analog.samples = Eigen::MatrixXd::Constant(2, 1, std::numeric_limits<double>::infinity());
+  CHECK_THROWS_WITH(write_c3d_bytes(t), Catch::Contains("analog"));
+  // a file that holds an infinite coordinate with a valid residual: the sample is a gap
+  t.analog = {};
+  t.point(1, 0) = Eigen::Vector3d(4, 5, 6);
+  std::string b = write_c3d_bytes(t);
+  const auto* u = reinterpret_cast<const std::uint8_t*>(b.data());
+  const std::size_t data = (static_cast<std::size_t>(u[16] | (u[17] << 8)) - 1) * 512;
+  const float inf = std::numeric_limits<float>::infinity();
+  std::memcpy(&b[data + 16 + 4], &inf, 4);  // frame 1, y (Intel float, little-endian host)
+  const Trial r = read_bytes(b);
+  CHECK(r.point(0, 0) == Eigen::Vector3d(1, 2, 3));
+  CHECK(std::isnan(r.point(1, 0).x()));
+  CHECK(std::isnan(r.point(1, 0).y()));
+}
+
 TEST_CASE("the writer splits more than 255 labels into LABELS2", "[c3d][write]") {
   Trial t;
   t.rate = 10;

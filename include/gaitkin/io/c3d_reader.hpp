@@ -4,7 +4,8 @@
 /// types (Intel, DEC/VAX, MIPS big-endian), integer and float storage. Marker positions come
 /// back in millimetres (POINT:UNITS "m" x1000, "cm" x10, ...); the points POINT:ANGLES, FORCES,
 /// MOMENTS, POWERS, SCALARS and REACTIONS list keep their own units and get the matching
-/// PointKind. A sample whose residual word is negative is NaN. Analog channels are in physical
+/// PointKind. A sample whose residual word is negative, or with an infinite or NaN coordinate,
+/// is NaN. Analog channels are in physical
 /// units: (raw - OFFSET) * SCALE * GEN_SCALE. See docs/io.md for the full policy.
 ///
 /// Bad input throws gaitkin::FormatError naming the file, the byte offset and what was wrong;
@@ -237,6 +238,8 @@ void c3d_convert_frames(const std::uint8_t* frames, std::uint64_t first, std::ui
           out[0] = static_cast<double>(D::f32(p)) * m;
           out[1] = static_cast<double>(D::f32(p + 4)) * m;
           out[2] = static_cast<double>(D::f32(p + 8)) * m;
+          // an infinite or NaN coordinate is no position: the sample is missing
+          if (!std::isfinite(out[0] + out[1] + out[2])) out[0] = out[1] = out[2] = nan;
         } else {
           out[0] = out[1] = out[2] = nan;
         }

@@ -177,6 +177,22 @@ inline std::string write_c3d_bytes(const Trial& trial, const C3dWriteOptions& op
   using namespace detail;
   trial.validate();
   const std::size_t points = trial.point_count();
+  // C3D stores 32-bit floats: a value beyond their range would become an infinity (which no
+  // reader takes for a position), so it is refused rather than changed.
+  constexpr double float_max = std::numeric_limits<float>::max();
+  for (std::size_t i = 0; i < trial.positions.size(); ++i)
+    if (std::abs(trial.positions[i]) > float_max) {
+      const std::size_t point = (i / 3) % points, frame = i / 3 / points;
+      throw_expected("C3D point coordinate ('" + trial.labels[point] + "', frame index " +
+                         std::to_string(frame) + ")",
+                     "a value within 32-bit float range (+-3.4e38; NaN for a gap)",
+                     trial.positions[i]);
+    }
+  if (trial.analog.samples.size() > 0 &&
+      !(trial.analog.samples.array().abs() <= float_max || trial.analog.samples.array().isNaN())
+           .all())
+    throw_expected("C3D analog samples", "values within 32-bit float range (+-3.4e38)",
+                   "a larger one or an infinity");
   const Eigen::Index channels = trial.analog.samples.cols();
   std::size_t spf = 0;
   std::size_t frames = trial.frame_count();
