@@ -1131,6 +1131,24 @@ TEST_CASE("write_c3d replaces the target atomically and rejects impossible trial
   CHECK_THROWS_AS(read_c3d(path), gaitkin::IoError);
 }
 
+TEST_CASE("an analog scale of 0 reads as 0 with a warning, not silently", "[c3d][analog]") {
+  // GEN_SCALE 0 made every plate force 0: "0 contacts above 20 N" and no word why.
+  std::vector<std::uint8_t> b = make_abc(84, true);
+  const float zero = 0.0f;
+  std::memcpy(&b[find_param(b, "ANALOG", "GEN_SCALE") + 2], &zero, 4);
+  const Trial t = read_bytes(b);
+  CHECK(t.analog.samples.cwiseAbs().maxCoeff() == 0.0);
+  REQUIRE_FALSE(t.warnings.empty());
+  CHECK(t.warnings.back().find("GEN_SCALE is 0") != std::string::npos);
+  std::vector<std::uint8_t> c = make_abc(84, true);
+  std::memcpy(&c[find_param(c, "ANALOG", "SCALE") + 3 + 4], &zero, 4);  // channel 2 (FZ)
+  const Trial u = read_bytes(c);
+  CHECK(u.analog.samples.col(1).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(u.analog.samples.col(0).cwiseAbs().maxCoeff() > 0.0);
+  REQUIRE_FALSE(u.warnings.empty());
+  CHECK(u.warnings.back().find("channel 2 (FZ) is 0") != std::string::npos);
+}
+
 // ---- bad input --------------------------------------------------------------------------
 
 TEST_CASE("truncated files throw FormatError naming the file and the offset", "[c3d][corrupt]") {

@@ -114,7 +114,7 @@ void append_kinetics(const AnglesOptions& a, const PigModel& model, const Trial&
   const std::vector<ForcePlate> plates = io::read_force_plates(trial);
   if (plates.empty())
     throw UsageError("--kinetics needs force plates; '" + a.trial +
-                     "' has none (no FORCE_PLATFORM group, or USED = 0)");
+                     "' has none (no FORCE_PLATFORM group, or its USED is not 1 to 64)");
   report_plate_notes(plates, "angles");
   PigKineticsOptions ko;
   ko.trial = o;

@@ -28,7 +28,8 @@ int run_plates(const PlatesOptions& o) {
   const Trial trial = read_input(o.in);
   std::vector<ForcePlate> plates = io::read_force_plates(trial);
   if (plates.empty())
-    throw UsageError(o.in + " has no force plates (no FORCE_PLATFORM group, or USED = 0)");
+    throw UsageError(o.in +
+                     " has no force plates (no FORCE_PLATFORM group, or its USED is not 1 to 64)");
   report_plate_notes(plates, "plates");
   const bool per_frame = o.per == "frame";
   const TrialPlates tp = trial_plate_wrenches(trial, std::move(plates), !per_frame);

@@ -698,6 +698,8 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
     const Parameter* format = analog ? analog->find("FORMAT") : nullptr;
     L.analog_unsigned = format && format->type == ParameterType::Char && !format->strings.empty() &&
                         gaitkin::detail::iequals(format->strings[0], "UNSIGNED");
+    if (gen_scale == 0.0 && L.channels > 0)
+      t.warnings.push_back("ANALOG:GEN_SCALE is 0: every analog sample reads as 0");
     L.analog_offset.assign(L.channels, 0.0);
     L.analog_factor.assign(L.channels, gen_scale);
     for (std::size_t c = 0; c < L.channels; ++c) {
@@ -706,6 +708,9 @@ inline C3dLayout c3d_read_head(const C3dBytes& f, std::uint64_t file_size, Trial
           f.fail(location(analog, "SCALE"), concat("ANALOG:SCALE of channel ", c + 1, " is ",
                                                    scales[c], ", expected a finite number"));
         L.analog_factor[c] = scales[c] * gen_scale;
+        if (scales[c] == 0.0 && gen_scale != 0.0)
+          t.warnings.push_back(concat("ANALOG:SCALE of channel ", c + 1, " (", t.analog.labels[c],
+                                      ") is 0: its samples read as 0"));
       }
       if (c < offsets.size()) {
         double off = offsets[c];

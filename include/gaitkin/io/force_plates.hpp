@@ -43,7 +43,7 @@ inline double number_at(const std::vector<double>& v, std::size_t i) {
 }  // namespace detail
 
 /// The trial's force plates, in FORCE_PLATFORM order (empty when the trial has no
-/// FORCE_PLATFORM group or USED is 0). Per plate:
+/// FORCE_PLATFORM group or its USED is not 1 to 64). Per plate:
 /// - TYPE 1, 2, 3 or 4; CHANNEL (1-based ANALOG channels, checked against the channels the
 ///   trial has); CORNERS and ORIGIN in POINT:UNITS, converted to mm like the markers;
 ///   CAL_MATRIX (6, 6, USED) for type 4, stored column by column (C3D manual);
