@@ -369,7 +369,10 @@ TEST_CASE("kinetics refuse what cannot give a number", "[kinetics]") {
   const std::array<std::vector<gaitkin::FootLoad>, 2> loads = {std::vector<gaitkin::FootLoad>(10),
                                                                std::vector<gaitkin::FootLoad>(10)};
   CHECK_THROWS_WITH(gaitkin::pig_inverse_dynamics(frames, loads, st),
-                    Catch::Contains("positive body mass"));
+                    Catch::Contains("body mass in (0, 1000] kg"));
+  st.body_mass_kg = 1e308;
+  CHECK_THROWS_WITH(gaitkin::pig_inverse_dynamics(frames, loads, st),
+                    Catch::Contains("body mass in (0, 1000] kg"));
   st.body_mass_kg = 80;
   st.foot_length_mm = {200, NAN};
   CHECK_THROWS_WITH(gaitkin::pig_inverse_dynamics(frames, loads, st),

@@ -822,6 +822,19 @@ TEST_CASE("a missing or invalid measurement throws an error naming it", "[plugin
     CHECK_THROWS_WITH(PigModel(m), Catch::Contains(name));
     m.set(name, -3);
     CHECK_THROWS_WITH(PigModel(m), Catch::Contains(name) && Catch::Contains("positive"));
+    // beyond any body (1e308 gave joint centres at 3e305 mm and NaN angles, silently)
+    for (const double absurd : {1e308, 10001.0}) {
+      m.set(name, absurd);
+      CHECK_THROWS_WITH(PigModel(m), Catch::Contains(name) && Catch::Contains("10000 mm"));
+    }
+  }
+  for (const char* name : {"MarkerDiameter", "LeftAsisTrocanterDistance", "LeftShoulderOffset",
+                           "RightHandThickness"}) {
+    SubjectMeasurements m = vsk;
+    m.set(name, 1e308);
+    CHECK_THROWS_WITH(PigModel(m), Catch::Contains(name) && Catch::Contains("10000 mm"));
+    m.set(name, -1);
+    CHECK_THROWS_WITH(PigModel(m), Catch::Contains(name));
   }
 }
 

@@ -283,9 +283,9 @@ void pig_inverse_dynamics(const std::vector<PigDataT<Scalar>>& frames,
   if (!(s.rate_hz > 0) || !std::isfinite(s.rate_hz))
     throw InvalidArgument(
         detail::concat("kinetics: expected a positive frame rate, got ", s.rate_hz));
-  if (!(s.body_mass_kg > 0) || !std::isfinite(s.body_mass_kg))
+  if (!(s.body_mass_kg > 0 && s.body_mass_kg <= 1000))
     throw InvalidArgument(
-        detail::concat("kinetics: expected a positive body mass (kg), got ", s.body_mass_kg));
+        detail::concat("kinetics: expected a body mass in (0, 1000] kg, got ", s.body_mass_kg));
   for (int k = 0; k < 2; ++k) {
     if (!(s.foot_length_mm[k] > 0) || !std::isfinite(s.foot_length_mm[k]))
       throw InvalidArgument(detail::concat("kinetics: expected a positive ",
@@ -533,9 +533,9 @@ void pig_upper_inverse_dynamics(const std::vector<PigDataT<Scalar>>& lower,
   if (!(s.rate_hz > 0) || !std::isfinite(s.rate_hz))
     throw InvalidArgument(
         detail::concat("kinetics: expected a positive frame rate, got ", s.rate_hz));
-  if (!(s.body_mass_kg > 0) || !std::isfinite(s.body_mass_kg))
+  if (!(s.body_mass_kg > 0 && s.body_mass_kg <= 1000))
     throw InvalidArgument(
-        detail::concat("kinetics: expected a positive body mass (kg), got ", s.body_mass_kg));
+        detail::concat("kinetics: expected a body mass in (0, 1000] kg, got ", s.body_mass_kg));
   if (upper.size() != n || legs.hip_force_lab[0].size() != n || legs.hip_force_lab[1].size() != n)
     throw InvalidArgument(detail::concat("upper-body kinetics: expected ", n,
                                          " frames of upper-body kinematics and hip wrenches, got ",

@@ -175,12 +175,18 @@ class PigModel {
   explicit PigModel(const SubjectMeasurements& measurements, const PigOptions& options = {})
       : measurements_(measurements), options_(options) {
     namespace m = measurement;
-    const auto required = [&](const char* name) {
-      const double v = measurements.require(name);
-      if (!(v > 0.0))
-        detail::throw_expected(std::string("subject measurement '") + name + "'",
-                               "a positive length in mm", v);
+    // No body measurement is 10 m: a larger one is a typing or unit error (1e308 gave joint
+    // centres at 3e305 mm and NaN angles without a word).
+    constexpr double max_mm = 10000.0;
+    const auto length = [&](const char* name, double v, bool zero_allowed) {
+      if (!((zero_allowed ? v >= 0.0 : v > 0.0) && v <= max_mm))
+        detail::throw_expected(
+            std::string("subject measurement '") + name + "'",
+            zero_allowed ? "a length from 0 to 10000 mm" : "a positive length up to 10000 mm", v);
       return v;
+    };
+    const auto required = [&](const char* name) {
+      return length(name, measurements.require(name), false);
     };
     const auto optional = [&](const char* name, double fallback) {
       const std::optional<double> v = measurements.get(name);
@@ -194,9 +200,8 @@ class PigModel {
     inter_asis_distance_ = required(m::kInterAsisDistance);
     const double kw[2] = {required(m::kLeftKneeWidth), required(m::kRightKneeWidth)};
     const double aw[2] = {required(m::kLeftAnkleWidth), required(m::kRightAnkleWidth)};
-    const double diameter = optional(m::kMarkerDiameter, kDefaultMarkerDiameter);
-    if (!(diameter >= 0.0))
-      detail::throw_expected("subject measurement 'MarkerDiameter'", "a length >= 0 mm", diameter);
+    const double diameter =
+        length(m::kMarkerDiameter, optional(m::kMarkerDiameter, kDefaultMarkerDiameter), true);
     marker_radius_ = diameter / 2.0;
     mean_leg_length_ = (ll[0] + ll[1]) / 2.0;  // section 3: the mean of both sides
     const char* at_names[2] = {m::kLeftAsisTrocanterDistance, m::kRightAsisTrocanterDistance};
@@ -225,7 +230,7 @@ class PigModel {
         defaulted_.push_back(at_names[i]);
         p.asis_trochanter_distance = pig_asis_trochanter_distance(ll[i]);
       } else {
-        p.asis_trochanter_distance = *at;
+        p.asis_trochanter_distance = length(at_names[i], *at, true);
       }
       const double tau_deg = optional(tt_names[i], 0.0);
       if (tau_deg != 0.0 && !options.unverified_tibial_torsion)
@@ -260,10 +265,7 @@ class PigModel {
       PigArmModel& a = arms_[i];
       double* v[4] = {&a.shoulder_offset, &a.elbow_width, &a.wrist_width, &a.hand_thickness};
       for (int k = 0; k < 4; ++k) {
-        *v[k] = upper(arm_names[i][k]);
-        if (!(*v[k] >= 0.0))
-          detail::throw_expected(std::string("subject measurement '") + arm_names[i][k] + "'",
-                                 "a length >= 0 mm", *v[k]);
+        *v[k] = length(arm_names[i][k], upper(arm_names[i][k]), true);
       }
       a.shoulder_delta = a.shoulder_offset + marker_radius_;
       a.elbow_delta = a.elbow_width / 2.0 + marker_radius_;
