@@ -281,6 +281,10 @@ TEST_CASE("Plug-in-Gait reproduces Vicon Nexus on Static_trial.c3d (static foot)
   const ViconErrors e = compare_with_vicon(trial, r);
   print_errors("Static_trial", e);
   check_errors(e);
+  // a walking trial run with the static foot is refused: its foot angles would look plausible
+  const Trial walking = io::read_c3d(kDir + "Movement_trial.c3d");
+  CHECK_THROWS_WITH(pig_run_trial(model, walking, options),
+                    Catch::Contains("PigFoot::Static") && Catch::Contains("walking trial"));
 }
 
 TEST_CASE("static calibration from Static_trial reproduces the .vsk offsets",

@@ -35,6 +35,10 @@ check "defaulted measurements are reported" 'grep -q "defaults used for: MarkerD
 check "--static reports the calibration beside the subject's values" '[ $rc -eq 0 ] && [ $(grep -c "per-frame SD .*  (subject: " err.txt) -eq 4 ] && grep -q "frames used: L 498, R 498; pelvis within 3.7 mm" err.txt'
 "$gk" angles "$d/Movement_trial.c3d" --subject "$d/Test.vsk" --static "$d/Movement_trial.c3d" --out w.csv 2>err.txt; rc=$?
 check "a walking trial as --static is refused with the distance, nothing written" '[ $rc -eq 1 ] && grep -q "expected a static trial" err.txt && grep -q "is this a walking trial" err.txt && [ ! -e w.csv ]'
+"$gk" angles "$d/Movement_trial.c3d" --subject "$d/Test.vsk" --static-trial --out w.csv 2>err.txt; rc=$?
+check "a walking trial with --static-trial is refused, nothing written" '[ $rc -eq 1 ] && grep -q "static-trial" err.txt && grep -q "is this a walking trial" err.txt && [ ! -e w.csv ]'
+"$gk" angles "$d/Static_trial.c3d" --subject "$d/Test.vsk" --static-trial --out st.csv 2>err.txt; rc=$?
+check "... and the static trial itself runs" '[ $rc -eq 0 ] && [ -s st.csv ]'
 
 "$gk" angles "$d/Movement_trial.c3d" --subject "$d/Test.vsk" --summary --out - > stdout.txt 2>stats.txt
 check "--summary with CSV on stdout goes to stderr, one line per output column" '[ $(grep -c "^L\|^R" stats.txt) -eq 54 ] && head -1 stdout.txt | grep -q "^frame,time,"'

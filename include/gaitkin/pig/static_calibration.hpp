@@ -21,36 +21,6 @@
 
 namespace gaitkin {
 
-/// How far the pelvis (the midpoint of the points `lasi` and `rasi`) moved over
-/// `static_trial`: its largest distance from its mean position (mm; 0 without a valid frame).
-/// Throws InvalidArgument with the distance when it is above `max_mm`: a walking trial given as
-/// the static one, whose calibration would bias every angle that uses it.
-inline double pig_check_static_pelvis(const Trial& static_trial, std::size_t lasi, std::size_t rasi,
-                                      double max_mm = 100.0) {
-  const auto mid = [&](std::size_t f) -> Eigen::Vector3d {
-    return 0.5 * (static_trial.point(f, lasi) + static_trial.point(f, rasi));
-  };
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-  for (std::size_t f = 0; f < static_trial.frame_count(); ++f)
-    if (mid(f).allFinite()) {
-      sum += mid(f);
-      ++n;
-    }
-  double travel = 0.0;
-  if (n > 0) {
-    const Eigen::Vector3d mean = sum / static_cast<double>(n);
-    for (std::size_t f = 0; f < static_trial.frame_count(); ++f)
-      if (mid(f).allFinite()) travel = std::max(travel, (mid(f) - mean).norm());
-  }
-  if (!(travel <= max_mm))
-    throw InvalidArgument(
-        detail::concat("static calibration: expected a static trial (the pelvis within ", max_mm,
-                       " mm of its mean position), got a pelvis that moved ", travel,
-                       " mm: is this a walking trial?"));
-  return travel;
-}
-
 /// Whether `static_trial` has both heel markers (LHEE and RHEE, after `prefix`), which the
 /// static calibration's HEE-TOE foot axis needs. A static trial without them (a Kinect's
 /// twelve front landmarks) can still calibrate the global optimisation's foot without heels

@@ -257,6 +257,38 @@ inline double pig_head_size(const Trial& trial, const PigUpperMarkerIndex& ix,
                 marker_diameter_mm);
 }
 
+/// How far the pelvis (the midpoint of the points `lasi` and `rasi`) moved over
+/// `static_trial`: its largest distance from its mean position (mm; 0 without a valid frame).
+/// Throws InvalidArgument with the distance when it is above `max_mm`: a walking trial given as
+/// the static one, whose calibration would bias every angle that uses it. `what` starts the
+/// message.
+inline double pig_check_static_pelvis(const Trial& static_trial, std::size_t lasi, std::size_t rasi,
+                                      double max_mm = 100.0,
+                                      const char* what = "static calibration") {
+  const auto mid = [&](std::size_t f) -> Eigen::Vector3d {
+    return 0.5 * (static_trial.point(f, lasi) + static_trial.point(f, rasi));
+  };
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < static_trial.frame_count(); ++f)
+    if (mid(f).allFinite()) {
+      sum += mid(f);
+      ++n;
+    }
+  double travel = 0.0;
+  if (n > 0) {
+    const Eigen::Vector3d mean = sum / static_cast<double>(n);
+    for (std::size_t f = 0; f < static_trial.frame_count(); ++f)
+      if (mid(f).allFinite()) travel = std::max(travel, (mid(f) - mean).norm());
+  }
+  if (!(travel <= max_mm))
+    throw InvalidArgument(detail::concat(what, ": expected a static trial (the pelvis within ",
+                                         max_mm,
+                                         " mm of its mean position), got a pelvis that moved ",
+                                         travel, " mm: is this a walking trial?"));
+  return travel;
+}
+
 /// Which part of the body pig_run_trial() computes.
 enum class PigBody {
   Lower,  ///< the lower body (the default)
@@ -265,7 +297,8 @@ enum class PigBody {
 
 /// Options of pig_run_trial().
 struct PigTrialOptions {
-  PigFoot foot = PigFoot::Corrected;  ///< PigFoot::Static for a static (calibration) trial
+  PigFoot foot = PigFoot::Corrected;  ///< PigFoot::Static for a static (calibration) trial: refused
+                                      ///< when the pelvis moves > 100 mm
   std::string subject_prefix;         ///< e.g. "Test:"; empty: labels with or without prefix
   /// Use this progression frame instead of the trial's own (pig_progression()).
   std::optional<Eigen::Matrix3d> R_lab_progression;
@@ -408,6 +441,11 @@ inline void pig_run_trial(const PigModel& model, const Trial& trial, const PigTr
                           PigTrialResult& result) {
   trial.validate();
   const PigMarkerIndex ix = pig_find_markers(trial, options.subject_prefix, options.foot);
+  // The static foot of a walking trial gives plausible, wrong foot and ankle angles.
+  if (options.foot == PigFoot::Static)
+    pig_check_static_pelvis(trial, static_cast<std::size_t>(ix.index[kLASI]),
+                            static_cast<std::size_t>(ix.index[kRASI]), 100.0,
+                            "PigFoot::Static (--static-trial)");
   PigProgression progression = pig_trial_progression(trial, ix, options);
   const bool full = options.body == PigBody::Full;
   const bool bones_needed = full || options.segments;
