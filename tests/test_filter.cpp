@@ -128,10 +128,13 @@ TEST_CASE("a cut-off too small a fraction of the rate is refused, not filtered t
   using gaitkin::FilterType;
   for (const int order : {2, 4, 8, 20}) {
     INFO("order " << order);
-    for (const FilterType type : {FilterType::LowPass, FilterType::HighPass})
-      for (const double fc : {1e-7, 1e-6, 1e-5, 1e-4})
-        CHECK_THROWS_WITH(gaitkin::butterworth_sos(order, fc, 120.0, type),
-                          Catch::Contains("within rounding of z = 1"));
+    for (const double fc : {1e-7, 1e-6, 1e-5, 1e-4})
+      CHECK_THROWS_WITH(gaitkin::butterworth_sos(order, fc, 120.0),
+                        Catch::Contains("within rounding of z = 1"));
+    CHECK_THROWS_WITH(gaitkin::butterworth_sos(order, 1e-7, 120.0, FilterType::HighPass),
+                      Catch::Contains("within rounding of z = 1"));
+    // a drift high-pass of 0.01 Hz on 2 kHz analog data is designable
+    CHECK_NOTHROW(gaitkin::butterworth_sos(order, 0.01, 2000.0, FilterType::HighPass));
     // a small but designable cut-off: a constant passes unchanged through the low-pass, and
     // the high-pass gives finite values
     const auto low = gaitkin::butterworth_sos(order, 1e-3, 120.0);

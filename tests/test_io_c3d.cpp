@@ -1029,7 +1029,7 @@ TEST_CASE("beyond float range: the writer refuses, and an infinite sample reads 
   t.analog.descriptions = {""};
   t.analog.units = {"N"};
   t.analog.samples = Eigen::MatrixXd::Constant(2, 1, std::numeric_limits<double>::infinity());
-  CHECK_THROWS_WITH(write_c3d_bytes(t), Catch::Contains("analog"));
+  CHECK_THROWS_WITH(write_c3d_bytes(t), Catch::Contains("analog sample ('Fz', sample index 0)"));
   // a file that holds an infinite coordinate with a valid residual: the sample is a gap
   t.analog = {};
   t.point(1, 0) = Eigen::Vector3d(4, 5, 6);

@@ -580,18 +580,19 @@ TEST_CASE("gaitkin CSV: a table row of only NaN survives a write and a read", "[
   t.columns = {{nan, 1, nan}, {nan, 2, nan}, {nan, 3, nan}};
   std::ostringstream out;
   gaitkin::io::write_csv(out, t);
-  CHECK(out.str() == "a,b,c\nnan,,\n1,2,3\nnan,,\n");
+  CHECK(out.str() == "a,b,c\n\"\",,\n1,2,3\n\"\",,\n");
   const gaitkin::Table back = gaitkin::io::detail::parse_csv_table(out.str(), "t.csv");
   REQUIRE(back.row_count() == 3);
   CHECK(std::isnan(back.columns[0][0]));
   CHECK(std::isnan(back.columns[2][2]));
   CHECK(back.columns[1][1] == 2.0);
-  // one column: a NaN row is a blank line, which that reader reads as NaN
+  // one column: a NaN row is "" too, not a blank line (which pandas and R would drop)
   gaitkin::Table one;
   one.names = {"a"};
   one.columns = {{1, nan, 2}};
   std::ostringstream out1;
   gaitkin::io::write_csv(out1, one);
+  CHECK(out1.str() == "a\n1\n\"\"\n2\n");
   const gaitkin::Table back1 = gaitkin::io::detail::parse_csv_table(out1.str(), "one.csv");
   REQUIRE(back1.row_count() == 3);
   CHECK(std::isnan(back1.columns[0][1]));
@@ -934,6 +935,10 @@ TEST_CASE("JSON readers: a number beyond double's range is a FormatError at its 
            R"(], "n": [3, )" + n + "]}}}";
   };
   CHECK(gaitkin::io::parse_norms_json(norms("2", "0.5", "3"), "n.json").points == 2);
+  CHECK(gaitkin::io::parse_norms_json(norms("2.0", "0.5", "3.0"), "n.json").points == 2);  // Python
+  CHECK_THROWS_AS(
+      gaitkin::io::parse_norms_csv("variable,percent,mean,sd\nLKneeAngles_X,0,1,1\n", "one.csv"),
+      gaitkin::FormatError);  // one point: the JSON it would give is refused
   for (const std::string& bad :
        {norms("-1", "0.5", "3"), norms("1000000", "0.5", "3"), norms("2.5", "0.5", "3"),
         norms("2", "-0.5", "3"), norms("2", "0.5", "-3")}) {

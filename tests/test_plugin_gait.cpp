@@ -840,6 +840,16 @@ TEST_CASE("a missing or invalid measurement throws an error naming it", "[plugin
     m.set(name, -1);
     CHECK_THROWS_WITH(PigModel(m), Catch::Contains(name));
   }
+  for (const char* name : {"LeftStaticPlantFlex", "RightStaticRotOff", "HeadOffset"}) {
+    SubjectMeasurements m = vsk;
+    m.set(name, 1e308);
+    CHECK_THROWS_WITH(PigModel(m), Catch::Contains(name) && Catch::Contains("pi rad"));
+    m.set(name, -3.0);  // within half a turn: taken
+    CHECK_NOTHROW(PigModel(m));
+  }
+  SubjectMeasurements torsion = vsk;
+  torsion.set("LeftTibialTorsion", 400);
+  CHECK_THROWS_WITH(PigModel(torsion), Catch::Contains("180 deg"));
 }
 
 TEST_CASE("optional measurements take Plug-in-Gait's defaults and are recorded", "[plugin_gait]") {

@@ -122,21 +122,21 @@ int run_cycles(const CyclesOptions& a) {
     if (frame[r] != frame[0] + static_cast<double>(r))
       throw InvalidArgument(angles_path + ": frames must be consecutive (row " +
                             std::to_string(r + 2) + ")");
-  // The table must be the trial's: its frames among the trial's and, with a time column too,
-  // its clock at the trial's rate. Another trial's angles would be cut at this trial's events
-  // into curves that look plausible.
+  // The table must be the trial's: its frames overlapping the trial's and, with a time column
+  // too, its clock at the trial's rate (within 1 %, and half a frame for rounded times).
+  // Another trial's angles would be cut at this trial's events into curves that look plausible.
   const auto whole = [](double f) { return std::to_string(static_cast<long long>(f)); };
   const double trial_last = trial.first_frame + static_cast<double>(trial.frame_count()) - 1.0;
-  if (frame.front() < trial.first_frame || frame.back() > trial_last)
+  if (frame.back() < trial.first_frame || frame.front() > trial_last)
     throw InvalidArgument(angles_path + ": its frames " + whole(frame.front()) + " to " +
-                          whole(frame.back()) + " are not all frames of " + trial_path + " (" +
+                          whole(frame.back()) + " do not overlap " + trial_path + "'s (" +
                           whole(trial.first_frame) + " to " + whole(trial_last) +
                           "): the angles of another trial?");
   if (table.find("frame") && table.find("time") && rows > 1) {
     const std::vector<double>& time = table.column("time");
     const double span = time.back() - time.front();
     const double frames = frame.back() - frame.front();
-    if (std::isfinite(span) && std::abs(span * trial.rate - frames) > 0.5)
+    if (std::isfinite(span) && std::abs(span * trial.rate - frames) > 0.5 + 0.01 * frames)
       throw InvalidArgument(angles_path + ": its time column runs at " +
                             short_decimal(frames / span, 2) + " Hz, " + trial_path + " at " +
                             short_decimal(trial.rate, 2) + " Hz: the angles of another trial?");

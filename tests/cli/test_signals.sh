@@ -102,10 +102,13 @@ check "--out is required" '[ $rc -eq 2 ]'
 check "Movement_trial: detected events (left strikes 785.5, 911.8; right 724.9, 850.1, 985.8)" 'grep -q "1 left and 2 right cycles (detected events)" err.txt'
 # Another trial's angles must not be cut at this trial's events (plausible-looking curves).
 "$gk" cycles mv.csv --trial "$pig" --out wrong.csv 2>err.txt; rc=$?
-check "cycles refuses angles whose frames are not the trial's" '[ $rc -eq 1 ] && grep -q "are not all frames of" err.txt && [ ! -e wrong.csv ]'
+check "cycles refuses angles whose frames do not overlap the trial's" '[ $rc -eq 1 ] && grep -q "do not overlap" err.txt && [ ! -e wrong.csv ]'
 awk -F, 'BEGIN{OFS=","} NR==1{print; next} NR<=101{$1=$1-694; print}' mv.csv > rate.csv
 "$gk" cycles rate.csv --trial "$pig" --out wrong.csv 2>err.txt; rc=$?
 check "cycles refuses angles whose clock runs at another rate (50 Hz trial, 120 Hz angles)" '[ $rc -eq 1 ] && grep -q "runs at 120 Hz" err.txt && [ ! -e wrong.csv ]'
+awk -F, 'BEGIN{OFS=","} NR==1{print; next} {$2=sprintf("%.2f", $2); print}' o.csv > rounded.csv
+"$gk" cycles rounded.csv --trial "$nz" --out rounded_cyc.csv 2>err.txt; rc=$?
+check "... but times printed to 2 decimals are the trial's clock" '[ $rc -eq 0 ] && [ -s rounded_cyc.csv ]'
 "$gk" cycles o.csv --trial "$nz" --out same.csv --plot same.csv 2>err.txt; rc=$?
 check "two outputs on one file are refused, nothing written" '[ $rc -eq 2 ] && grep -q "name the same file" err.txt && [ ! -e same.csv ]'
 "$gk" cycles o.csv --trial "$nz" --out same.csv --summary ./same.csv 2>err.txt; rc=$?

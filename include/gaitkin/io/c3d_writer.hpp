@@ -188,11 +188,15 @@ inline std::string write_c3d_bytes(const Trial& trial, const C3dWriteOptions& op
                      "a value within 32-bit float range (+-3.4e38; NaN for a gap)",
                      trial.positions[i]);
     }
-  if (trial.analog.samples.size() > 0 &&
-      !(trial.analog.samples.array().abs() <= float_max || trial.analog.samples.array().isNaN())
-           .all())
-    throw_expected("C3D analog samples", "values within 32-bit float range (+-3.4e38)",
-                   "a larger one or an infinity");
+  for (Eigen::Index c = 0; c < trial.analog.samples.cols(); ++c)
+    for (Eigen::Index r = 0; r < trial.analog.samples.rows(); ++r)
+      if (std::abs(trial.analog.samples(r, c)) > float_max)
+        throw_expected("C3D analog sample ('" +
+                           (static_cast<std::size_t>(c) < trial.analog.labels.size()
+                                ? trial.analog.labels[static_cast<std::size_t>(c)]
+                                : std::string()) +
+                           "', sample index " + std::to_string(r) + ")",
+                       "a value within 32-bit float range (+-3.4e38)", trial.analog.samples(r, c));
   const Eigen::Index channels = trial.analog.samples.cols();
   std::size_t spf = 0;
   std::size_t frames = trial.frame_count();

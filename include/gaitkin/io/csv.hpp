@@ -224,9 +224,9 @@ inline std::string csv_cell(const std::string& name) {
 }  // namespace detail
 
 /// Writes `table` as CSV: the header row, then one row per table row, NaN as an empty cell and
-/// numbers in their shortest round-trip form. A row of only NaN starts with "nan", so that it is
-/// not a blank line, which the reader skips (the row would be lost). Throws InvalidArgument if
-/// the table is invalid.
+/// numbers in their shortest round-trip form. A row of only NaN starts with a quoted empty cell
+/// (`"",,`), so that it is not a blank line, which this reader, pandas and R skip (the row would
+/// be lost). Throws InvalidArgument if the table is invalid.
 inline void write_csv(std::ostream& out, const Table& table) {
   table.validate();
   std::string line;
@@ -242,8 +242,7 @@ inline void write_csv(std::ostream& out, const Table& table) {
       if (c) line.push_back(',');
       detail::append_number(line, table.columns[c][r]);
     }
-    if (table.column_count() > 1 && line.find_first_not_of(',') == std::string::npos)
-      line.insert(0, "nan");
+    if (line.find_first_not_of(',') == std::string::npos) line.insert(0, "\"\"");
     line.push_back('\n');
     out << line;
   }

@@ -50,13 +50,28 @@ inline double checked_sd(double sd, const std::string& source, std::size_t line)
 
 /// A count (a whole number >= 0) of norms JSON, or FormatError naming `what`.
 inline std::size_t count_of(const nlohmann::json& j, const std::string& source, const char* what) {
-  if (!j.is_number_unsigned())
-    throw FormatError(source, 1, std::string(what) + ": expected a whole number >= 0", "line");
-  return j.get<std::size_t>();
+  if (j.is_number_unsigned()) return j.get<std::size_t>();
+  // 51.0 too: Python's json writes a float count so
+  if (j.is_number_float()) {
+    const double v = j.get<double>();
+    if (v >= 0 && v <= 9007199254740992.0 && v == std::floor(v)) return static_cast<std::size_t>(v);
+  }
+  throw FormatError(source, 1, std::string(what) + ": expected a whole number >= 0", "line");
 }
 
 /// The most points a norms curve may have (0-100 % of the cycle in steps of 0.01 %).
 constexpr std::size_t kMaxNormPoints = 10001;
+
+/// `points`, or FormatError at `line` when it is not 2 to kMaxNormPoints (every reader and
+/// import: what one writes, the JSON reader must read).
+inline std::size_t checked_points(std::size_t points, const std::string& source, std::size_t line) {
+  if (points < 2 || points > kMaxNormPoints)
+    throw FormatError(source, line,
+                      "points: expected 2 to " + std::to_string(kMaxNormPoints) +
+                          " per curve, got " + std::to_string(points),
+                      "line");
+  return points;
+}
 }  // namespace detail
 
 /// Writes norms as gaitkin's JSON.
@@ -106,10 +121,8 @@ inline Norms parse_norms_json(std::string_view text, const std::string& source) 
          ": this gaitkin reads version 1");
   Norms n;
   try {  // a key of the wrong type is a FormatError too (nlohmann's type_error)
-    n.points = detail::count_of(j.at("points"), source, "points");
-    if (n.points < 2 || n.points > detail::kMaxNormPoints)
-      fail("points: expected 2 to " + std::to_string(detail::kMaxNormPoints) + ", got " +
-           std::to_string(n.points));
+    n.points =
+        detail::checked_points(detail::count_of(j.at("points"), source, "points"), source, 1);
     n.source = j.value("source", "");
     const auto count = [&](const nlohmann::json& o, const char* key) {
       return o.contains(key) ? detail::count_of(o.at(key), source, key) : std::size_t{0};
@@ -200,7 +213,8 @@ inline NormsImport parse_gcd(std::string_view text, const std::string& source) {
     if (var.empty() || !has_sd || mean.empty()) {
       out.skipped.push_back(name);
     } else {
-      if (out.norms.points == 0) out.norms.points = mean.size();
+      if (out.norms.points == 0)
+        out.norms.points = detail::checked_points(mean.size(), source, name_line);
       if (mean.size() != out.norms.points)
         throw FormatError(source, name_line,
                           "!" + name + " has " + std::to_string(mean.size()) + " points, " +
@@ -297,7 +311,7 @@ inline NormsImport parse_norms_csv(std::string_view text, const std::string& sou
                                       source, line.number));
   }
   for (const auto& [name, c] : out.norms.variables) {
-    if (out.norms.points == 0) out.norms.points = c.mean.size();
+    if (out.norms.points == 0) out.norms.points = detail::checked_points(c.mean.size(), source, 1);
     if (c.mean.size() != out.norms.points)
       throw FormatError(source, 1,
                         name + " has " + std::to_string(c.mean.size()) + " points, another " +

@@ -188,6 +188,16 @@ class PigModel {
     const auto required = [&](const char* name) {
       return length(name, measurements.require(name), false);
     };
+    // An angle beyond half a turn is no offset: a typing or unit error.
+    constexpr double kPi = 3.14159265358979323846;
+    const auto angle = [&](const char* name, double v, double half_turn, const char* unit) {
+      if (!(std::abs(v) <= half_turn))
+        detail::throw_expected(std::string("subject measurement '") + name + "'",
+                               std::string("an angle within +-") +
+                                   (half_turn > 4 ? "180 deg" : "pi rad") + " (" + unit + ")",
+                               v);
+      return v;
+    };
     const auto optional = [&](const char* name, double fallback) {
       const std::optional<double> v = measurements.get(name);
       if (!v) {
@@ -232,15 +242,15 @@ class PigModel {
       } else {
         p.asis_trochanter_distance = length(at_names[i], *at, true);
       }
-      const double tau_deg = optional(tt_names[i], 0.0);
+      const double tau_deg = angle(tt_names[i], optional(tt_names[i], 0.0), 180.0, "deg");
       if (tau_deg != 0.0 && !options.unverified_tibial_torsion)
         detail::throw_expected(std::string("subject measurement '") + tt_names[i] + "'",
                                "0 (non-zero tibial torsion is unverified against Vicon; set "
                                "PigOptions::unverified_tibial_torsion to accept it)",
                                tau_deg);
       p.tibial_torsion = deg_to_rad(tau_deg);
-      p.static_plant_flex = optional(pf_names[i], 0.0);
-      p.static_rot_off = optional(ro_names[i], 0.0);
+      p.static_plant_flex = angle(pf_names[i], optional(pf_names[i], 0.0), kPi, "rad");
+      p.static_rot_off = angle(ro_names[i], optional(ro_names[i], 0.0), kPi, "rad");
       p.knee_offset = kw[i] / 2.0 + marker_radius_;
       p.ankle_offset = aw[i] / 2.0 + marker_radius_;
       p.hjc_pelvis = davis_hip_centre(mean_leg_length_, inter_asis_distance_,
@@ -272,7 +282,7 @@ class PigModel {
       a.wrist_delta = a.wrist_width / 2.0 + marker_radius_;
       a.hand_delta = a.hand_thickness / 2.0 + marker_radius_;
     }
-    head_offset_ = upper(m::kHeadOffset);
+    head_offset_ = angle(m::kHeadOffset, upper(m::kHeadOffset), kPi, "rad");
   }
 
   /// One side's resolved parameters.

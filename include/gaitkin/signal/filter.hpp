@@ -149,18 +149,22 @@ inline SecondOrderSections butterworth_sos(int order, double cutoff_hz, double r
   s.sections.front()[2] *= z.gain;
   // At a cut-off a tiny fraction of the rate the poles sit within rounding of z = 1: a section's
   // 1 + a1 + a2 (its DC denominator) cancels, and the filter returns NaN or values outside the
-  // data, low- or high-pass. Refused when that sum's rounding error may exceed 1e-6 of it
-  // (cut-offs below about 5e-6 of the rate: 0.6 mHz at 120 Hz).
+  // data. Refused when that sum's rounding error may exceed a fraction `tol` of it: 1e-6 for a
+  // low-pass, whose pass band (DC) it sets (cut-offs below about 4.7e-6 of the rate for orders
+  // of 2 and more: 0.6 mHz at 120 Hz), 1e-2 for a high-pass, whose stop band it only shapes
+  // (below about 5e-8 of the rate: 0.1 mHz at 2 kHz). NaN came out at 8e-10 of the rate.
+  const double tol = type == FilterType::LowPass ? 1e-6 : 1e-2;
   for (const auto& c : s.sections) {
     const double sum = c[3] + c[4] + c[5];
     const double rounding =
         std::numeric_limits<double>::epsilon() * (std::abs(c[3]) + std::abs(c[4]) + std::abs(c[5]));
-    if (!(rounding <= 1e-6 * std::abs(sum)))
+    if (!(rounding <= tol * std::abs(sum)))
       detail::throw_expected(
           "Butterworth cut-off",
-          detail::concat("at least about 5e-6 of the sampling rate (a pole within rounding of "
-                         "z = 1 cannot be filtered in double precision; order ",
-                         order, " at ", rate_hz, " Hz)"),
+          detail::concat("a larger fraction of the ", rate_hz,
+                         " Hz rate (a pole within rounding of z = 1 cannot be filtered in double "
+                         "precision; order ",
+                         order, type == FilterType::LowPass ? ", low-pass)" : ", high-pass)"),
           detail::concat(cutoff_hz, " Hz"));
   }
   return s;
