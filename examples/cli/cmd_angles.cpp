@@ -208,8 +208,11 @@ int run_angles(AnglesOptions a) {
   std::error_code ec;
   if (a.out != "-" && (a.out == a.trial || std::filesystem::equivalent(a.trial, a.out, ec)))
     throw UsageError("TRIAL and --out are the same file; gaitkin never overwrites its input");
-  if (a.given.count("--order") && a.cutoff_hz <= 0)
-    throw UsageError("--order goes with --cutoff (no filter is run without a cut-off)");
+  if (a.has("--order") && a.cutoff_hz <= 0)
+    throw UsageError(a.given.count("--order")
+                         ? "--order goes with --cutoff (no filter is run without a cut-off)"
+                         : "the pipeline file's [filter] order goes with a cutoff (no filter is "
+                           "run without a cut-off)");
   // A knee other than ball takes the ball ankle unless --ankle says otherwise (the universal
   // ankle needs a ball knee).
   if (a.knee != "ball" && !a.has("--ankle")) a.ankle = "ball";

@@ -111,6 +111,8 @@ check "a malformed file is a usage error" 'usage "$gk" angles "$mv" --config mal
 printf '[filter]\ncutoff = 6\nxy\n' > short.ini
 check "a short line that is neither [section] nor key = value is a usage error" 'usage "$gk" angles "$mv" --config short.ini -o u.csv && grep -q "line 3 .xy." err.txt'
 check "--order without --cutoff is refused" 'usage "$gk" angles "$mv" --order 4 -o u.csv'
+printf '[filter]\norder = 4\n' > orderonly.ini
+check "... and so is a file's [filter] order without a cutoff (it was silently ignored)" 'usage "$gk" angles "$mv" --config orderonly.ini -o u.csv && grep -q "pipeline file.s \[filter\] order goes with a cutoff" err.txt && [ ! -e u.csv ]'
 printf '[filter]\ncutoff = fast\n' > badvalue.ini
 check "a bad value in the file goes through the option's validator" 'usage "$gk" angles "$mv" --config badvalue.ini -o u.csv && grep -q -- "--cutoff: expected a number greater than 0, got .fast." err.txt'
 printf '[filter]\ncutoff = 6\ncutoff = 7\n' > twice.ini
