@@ -33,6 +33,8 @@ std::string join(const std::vector<std::string>& items, const std::string& separ
 
 bool parse_double(const std::string& s, double& v) {
   if (s.empty() || std::isspace(static_cast<unsigned char>(s[0]))) return false;
+  // decimal only: strtod would read "0x10" as 16
+  if (s.find_first_of("xXpP") != std::string::npos) return false;
   char* end = nullptr;
   errno = 0;
   v = std::strtod(s.c_str(), &end);

@@ -115,6 +115,7 @@ printf '[filter]\norder = 4\n' > orderonly.ini
 check "... and so is a file's [filter] order without a cutoff (it was silently ignored)" 'usage "$gk" angles "$mv" --config orderonly.ini -o u.csv && grep -q "pipeline file.s \[filter\] order goes with a cutoff" err.txt && [ ! -e u.csv ]'
 printf '[filter]\ncutoff = fast\n' > badvalue.ini
 check "a bad value in the file goes through the option's validator" 'usage "$gk" angles "$mv" --config badvalue.ini -o u.csv && grep -q -- "--cutoff: expected a number greater than 0, got .fast." err.txt'
+check "a hexadecimal cut-off is refused (strtod read 0x10 as 16 Hz)" 'usage "$gk" angles "$mv" --cutoff 0x10 -o u.csv && grep -q "got .0x10." err.txt && [ ! -e u.csv ]'
 printf '[filter]\ncutoff = 6\ncutoff = 7\n' > twice.ini
 check "a key given twice is a usage error" 'usage "$gk" angles "$mv" --config twice.ini -o u.csv && grep -q "twice" err.txt'
 check "a missing config file is a usage error" 'usage "$gk" angles "$mv" --config none.ini -o u.csv && grep -q "none.ini" err.txt'
