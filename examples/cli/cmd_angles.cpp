@@ -205,8 +205,7 @@ int run_angles(AnglesOptions a) {
         "not writing CSV to a terminal: give -o angles.csv (or .c3d), pipe the output, or give "
         "-o - to print it here");
   if (!a.kinect_skeleton.empty()) return run_kinect_skeleton_angles(a);
-  std::error_code ec;
-  if (a.out != "-" && (a.out == a.trial || std::filesystem::equivalent(a.trial, a.out, ec)))
+  if (a.out != "-" && same_file(a.trial, a.out))
     throw UsageError("TRIAL and --out are the same file; gaitkin never overwrites its input");
   if (a.has("--order") && a.cutoff_hz <= 0)
     throw UsageError(a.given.count("--order")

@@ -665,7 +665,7 @@ int run_batch(BatchOptions o) {
     if (shard_of(r.trial, o.shard_count) == o.shard_index) unique.push_back(std::move(r));
   }
   for (const ManifestRow& r : unique)
-    if (r.trial == o.out || (fs::exists(o.out, ec) && fs::equivalent(r.trial, o.out, ec)))
+    if (same_file(r.trial, o.out))
       throw UsageError("--out is one of the trials; gaitkin never overwrites its input");
 
   if (!o.norms.empty()) {
@@ -799,9 +799,8 @@ struct MergeOptions {
 // already there with the same content and options is left; otherwise the one processed last
 // wins. Each trial is its own transaction.
 int run_merge(const MergeOptions& o) {
-  std::error_code ec;
   for (const std::string& s : o.shards)
-    if (s == o.out || (fs::exists(o.out, ec) && fs::equivalent(s, o.out, ec)))
+    if (same_file(s, o.out))
       throw UsageError("--out is one of the shards; gaitkin never overwrites its input");
   auto db = open_results(o.out);
   std::size_t copied = 0, kept = 0;

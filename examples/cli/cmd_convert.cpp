@@ -20,8 +20,7 @@ struct ConvertOptions {
 int run_convert(const ConvertOptions& o) {
   const std::string& in = o.in;
   const std::string& out = o.out;
-  std::error_code ec;
-  if (in == out || (out != "-" && std::filesystem::equivalent(in, out, ec)))
+  if (in == out || (out != "-" && same_file(in, out)))
     throw UsageError("IN and OUT are the same file; gaitkin never overwrites its input");
   const io::TrialFormat out_format = io::format_from_path(out);
   if (!o.up.empty() && out_format != io::TrialFormat::C3d)

@@ -84,14 +84,6 @@ int run_cycles(const CyclesOptions& a) {
   const std::string& angles_path = a.angles;
   const std::string& trial_path = a.trial;
   const std::string& out = a.out;
-  // The same file by name, by path, or (existing) by identity: a hard link, a symlink.
-  const auto same_file = [](const std::string& x, const std::string& y) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    return x == y ||
-           fs::absolute(x, ec).lexically_normal() == fs::absolute(y, ec).lexically_normal() ||
-           fs::equivalent(x, y, ec);
-  };
   const std::string outputs[] = {out, a.plot, a.summary};
   for (std::size_t i = 0; i < 3; ++i) {
     if (outputs[i].empty()) continue;

@@ -99,8 +99,7 @@ std::vector<GaitEvent> plate_events(const Trial& trial, const EventsOptions& o) 
 int run_events(const EventsOptions& o) {
   const std::string& in = o.in;
   const std::string& out = o.out;
-  std::error_code ec;
-  if (out != "-" && (in == out || std::filesystem::equivalent(in, out, ec)))
+  if (out != "-" && same_file(in, out))
     throw UsageError("TRIAL and --out are the same file; gaitkin never overwrites its input");
   const io::TrialFormat format = io::format_from_path(out);
   Trial trial = read_input(in);

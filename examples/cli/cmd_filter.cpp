@@ -75,8 +75,7 @@ struct FilterOptions {
 };
 
 int run_filter(const FilterOptions& o) {
-  std::error_code ec;
-  if (o.in == o.out || (o.out != "-" && std::filesystem::equivalent(o.in, o.out, ec)))
+  if (o.in == o.out || (o.out != "-" && same_file(o.in, o.out)))
     throw UsageError("IN and OUT are the same file; gaitkin never overwrites its input");
   MarkerSteps steps = o.steps;
   steps.high_pass = o.type == "high";

@@ -22,8 +22,7 @@ struct PlatesOptions {
 };
 
 int run_plates(const PlatesOptions& o) {
-  std::error_code ec;
-  if (o.out != "-" && (o.in == o.out || std::filesystem::equivalent(o.in, o.out, ec)))
+  if (o.out != "-" && same_file(o.in, o.out))
     throw UsageError("TRIAL and --out are the same file; gaitkin never overwrites its input");
   const Trial trial = read_input(o.in);
   std::vector<ForcePlate> plates = io::read_force_plates(trial);

@@ -104,6 +104,11 @@ struct ManifestRow {
 
 /// `p` against `base` when relative, made absolute and lexically normal.
 std::string resolve_path(const std::string& p, const std::filesystem::path& base);
+
+/// Whether two paths name the same file: by name, by path ("./a.csv" and "a.csv", existing or
+/// not), or, existing, by identity (a hard link, a symlink). The check every command makes
+/// before it writes, so that no output overwrites an input or another output.
+bool same_file(const std::string& a, const std::string& b);
 /// The rows of a manifest; FormatError for a malformed one (no `trial` column, a repeated or
 /// empty column name, a row with more cells than the header, an empty trial cell).
 std::vector<ManifestRow> read_manifest(const std::string& path);

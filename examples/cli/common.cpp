@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -151,6 +152,14 @@ AnglesSubject angles_subject(const AnglesOptions& o, const Trial& trial, bool qu
   }
   m = cal.applied_to(m);
   return out;
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  return a == b ||
+         fs::absolute(a, ec).lexically_normal() == fs::absolute(b, ec).lexically_normal() ||
+         fs::equivalent(a, b, ec);
 }
 
 AnglesOptions angles_options_of(const std::string& path, const PigOfTrialOptions& o) {
